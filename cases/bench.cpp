@@ -22,7 +22,11 @@ namespace {
 // The grain contact of the benchmark for each law; rolling parameters from
 // the seeds: Iwashita-Oda eta = 1e-5 m with Bardet-Huang k_r (001 Table 2),
 // RRLCM mu_r = 0.1 with k_r = k_s Rbar^2 (002 App. B), 003's "rolling
-// resistance 1" row of Table 2.
+// resistance 1" row of Table 2 without its two dashpots: Table 2's c_r and
+// c_theta are absolute (N s/m, N m s/rad), sized for 003's 5 mm discs; on
+// these 0.6-1 mm discs c_theta = 0.1 N m s/rad limits the step to about
+// 5e-10 s (I / c), where the per-step radius expansion below outruns the
+// grains' motion. The dashpot terms cost the same with c = 0.
 template <class Law>
 typename Law::Params grain_params(double mu) {
   typename Law::Params p;
@@ -31,7 +35,7 @@ typename Law::Params grain_params(double mu) {
   using R = typename Law::RollingPart;
   if constexpr (std::is_same_v<R, IwashitaOdaRolling>) p.rolling = {0.0, true, 0.5, 1e-5, 0.0};
   if constexpr (std::is_same_v<R, RRLinearRolling>) p.rolling = {0.0, 1.0, 8e7, 0.1, 1.0, 0.0};
-  if constexpr (std::is_same_v<R, RollingFrictionRolling>) p.rolling = {1e6, 0.1, 0.1, 2.5, 0.1, 0.1};
+  if constexpr (std::is_same_v<R, RollingFrictionRolling>) p.rolling = {1e6, 0.0, 0.1, 2.5, 0.0, 0.1};
   return p;
 }
 

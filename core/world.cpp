@@ -922,7 +922,8 @@ void World::fail_overlap(Index a, Index b, double overlap, double r) const {
   s << "step " << step_ << ": contact between " << (a < 0 ? "wall " + std::to_string(-a - 1) : "shape " + std::to_string(a))
     << " and shape " << b << " overlaps by " << overlap << " m, " << overlap / r
     << " of the smaller radius (limit " << settings_.max_overlap_ratio
-    << "); likely cause: too soft a contact for the load, a wall moving too fast, or too large a time step";
+    << ") at dt = " << dt_ << " s (critical step estimate " << dt_crit_
+    << " s); likely cause: too soft a contact for the load, a wall moving too fast, or too large a time step";
   throw InstabilityError(s.str());
 }
 

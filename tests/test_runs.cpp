@@ -1,4 +1,5 @@
 // Whole runs through the case layer: determinism and safe outputs.
+#include "cases/bench.h"
 #include "cases/case_reader.h"
 #include "cases/run.h"
 
@@ -71,4 +72,31 @@ TEST(Runs, AFailedRunKeepsThePreviousResults) {
   EXPECT_ANY_THROW(run_case(bad, {dir, true}));
   EXPECT_EQ(slurp(dir / "series.csv"), before);
   fs::remove_all(dir);
+}
+
+// Every scene of `shearband bench` prepares and runs (a benchmark that
+// stops on an instability measures nothing): the frictionless compaction
+// gives a jammed packing (isostatic frictionless discs have 4 contacts
+// each; 3 allows for the wall layers of this small box), and no law's
+// parameters set the step far below the plain law's, where a benchmark
+// would time a dashpot rather than the loop.
+TEST(Runs, EveryBenchmarkSceneRunsAtTheStepOfThePlainLaw) {
+  BenchOptions o;
+  o.n = 400;
+  o.steps = 50;
+  o.quiet = true;
+  const double dt_plain = run_bench(o)["dt"].get<double>();
+  for (const char* law : {"none", "iwashita_oda", "rrlinear", "rolling_friction"}) {
+    o.law = law;
+    const auto j = run_bench(o);
+    EXPECT_GT(j["contacts_per_particle"].get<double>(), 3.0) << law;
+    EXPECT_GT(j["dt"].get<double>(), 0.5 * dt_plain) << law;
+  }
+  o.law = "none";
+  for (const char* shape : {"triangle", "square"}) {
+    o.clumps = shape;
+    const auto j = run_bench(o);
+    EXPECT_GT(j["contacts_per_particle"].get<double>(), 3.0) << shape;
+    EXPECT_EQ(j["pebbles"].get<std::size_t>(), (std::string(shape) == "triangle" ? 3u : 4u) * 400u) << shape;
+  }
 }
