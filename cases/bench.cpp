@@ -1,5 +1,7 @@
 #include "cases/bench.h"
 
+#include "analysis/dissipation_map.h"
+#include "analysis/polar_histogram.h"
 #include "cases/case_common.h"
 #include "cases/sample_random.h"
 #include "clumps/replace.h"
@@ -13,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 
 namespace sb::cases {
@@ -155,6 +158,22 @@ nlohmann::json run_bench_law(const BenchOptions& o) {
     // 0.2% axial strain per 20,000 steps, shared by the two platens.
     platen_speed = 0.5 * 0.002 * height / (20000.0 * w.dt());
   }
+  // Accumulators as a biaxial run attaches them (biaxial_outputs.cpp).
+  std::optional<DissipationMap> map;
+  std::optional<PolarAccumulator> polar;
+  if (o.accumulators != "none") w.track_work(true);
+  if (o.accumulators == "all") {
+    const double pixel = 0.8e-3;  // m, 001 §4.3
+    const int cells = static_cast<int>(std::ceil(1.2 * L / pixel));
+    map.emplace(Vec2(-0.1 * L, -0.1 * L), pixel, cells, cells);
+    polar.emplace(36);
+    w.set_dissipation_observer([&](const std::vector<ContactDissipation>& d) {
+      for (const ContactDissipation& c : d) {
+        map->add(c.point, c.slip + c.roll);
+        polar->add(c.tangent, c.slip + c.roll);
+      }
+    });
+  }
   w.run(200);  // the platens start moving before timing
   const auto contacts0 = w.count_contacts();
   w.profile().reset();
@@ -190,6 +209,8 @@ nlohmann::json run_bench_law(const BenchOptions& o) {
   j["particle_steps_per_cpu_s"] = static_cast<double>(o.n) * static_cast<double>(o.steps) / cpu;
   j["dt"] = w.dt();
   j["law"] = o.law;
+  j["accumulators"] = o.accumulators;
+  if (map) j["dissipation_total_J"] = map->total();
   j["bytes_per_particle"] = (peak_rss_bytes() - rss0) / o.n;
   j["profile_s"] = {{"update_broadphase", p.update_broadphase}, {"contact_forces", p.contact_forces},
                     {"integrate", p.integrate},                 {"update_shapes", p.update_shapes},

@@ -26,6 +26,10 @@ struct BenchOptions {
   bool quiet = false;
   std::string law = "none";     // none | iwashita_oda | rrlinear | rolling_friction
   std::string clumps = "none";  // none | triangle | square: n clumps of the template (001 Table 1)
+  // Per-step accumulators attached during the timed steps: none | ledger
+  // (World::track_work) | all (the ledger, a 0.8 mm dissipation map as
+  // 001 §4.3 and a 36-sector polar accumulator as 001 §4.4).
+  std::string accumulators = "none";
 };
 
 // Runs the benchmark; the returned JSON is printed as the last line.

@@ -17,6 +17,8 @@ namespace sb::cases {
 class BiaxialRun {
  public:
   BiaxialRun(const BiaxialCase& c, const RunOptions& opts);
+  // The run keeps a reference to its case: a temporary would dangle.
+  BiaxialRun(BiaxialCase&&, const RunOptions&) = delete;
   // All stages; writes series.csv and summary.json; returns the summary.
   nlohmann::json run(const nlohmann::json& echo);
 

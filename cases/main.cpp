@@ -3,7 +3,7 @@
 //   shearband check <case.toml> [--set ...]
 //   shearband render <out-dir>
 //   shearband bench [--threads N] [--n N] [--steps S] [--law none|iwashita_oda|rrlinear|rolling_friction]
-//                   [--clumps triangle|square]
+//                   [--clumps triangle|square] [--accumulators none|ledger|all]
 #include "cases/bench.h"
 #include "cases/biaxial_outputs.h"
 #include "cases/case_reader.h"
@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"none", "iwashita_oda", "rrlinear", "rolling_friction"}));
   bench->add_option("--clumps", bench_opts.clumps, "n clumps of this template instead of discs")
       ->check(CLI::IsMember({"none", "triangle", "square"}));
+  bench->add_option("--accumulators", bench_opts.accumulators,
+                    "per-step accumulators attached: none, ledger (energy) or all (ledger, dissipation map, polar)")
+      ->check(CLI::IsMember({"none", "ledger", "all"}));
 
   CLI11_PARSE(app, argc, argv);
 

@@ -236,3 +236,80 @@ TEST(Biaxial, RollingSettingsShowAPeakAndNoRollingIsStrongest) {
   }
   EXPECT_GT(peak_none, peak_free);
 }
+
+// A regular hexagonal array of equal discs, long rows of n discs at the
+// bottom alternating with rows of n - 1 (003 §3), R rows (R even), relative
+// rotation locked (RRLCM, mu_r = 100) and frictionless platens and side
+// walls. Under vertical compression the horizontal contacts open first
+// (elastically T/N at the 60 deg contacts is then 0.577 k_s/k_n = 0.23 <
+// mu) and the array fails by sliding at the +-60 deg contacts, where the
+// contact force makes the angle psi = 60 deg + atan(mu) with the horizontal.
+// Rigid discs, equal forces F: a horizontal cut crosses 2(n - 1) inclined
+// contacts over the width W = 2 n r, so sigma1 = 2(n - 1) F sin(psi) / W;
+// each side wall holds the end discs of the long rows, pressed on it by
+// their inclined contacts, R - 1 in all (the bottom row has one), over the
+// height h = (R - 1) sqrt(3) r + 2 r, so sigma3 = (R - 1) F cos(psi) / h:
+//   sigma1 / sigma3 = tan(psi) (n - 1)/n (sqrt(3) + 2/(R - 1)),
+// which tends to the infinite lattice's sqrt(3) tan(psi) (Rowe's
+// stress-dilatancy for a regular array). Two shapes whose limits differ by
+// 27% check the boundary terms; the elastic tilt of the contacts at 10 kPa
+// (~3e-4 rad) moves the ratio by under 1%.
+TEST(Biaxial, HexagonalArrayFailsAtTheRigidDiscSlidingLimit) {
+  const char* text = R"(
+[case]
+name = "hex_sliding"
+kind = "biaxial"
+seed = 1
+[world]
+local_damping = 0.0
+[specimen]
+kind = "hex"
+radius = 0.005
+long_row = 6
+rows = 12
+density = 2600
+[contact]
+law = "rrlinear"
+kn = 2.5e8
+ks = 1.0e8
+damping_n = 0.05
+damping_s = 0.05
+friction = 0.3
+mu_r = 100.0
+[contact.wall]
+friction = 0.0
+[preparation]
+local_damping = 0.5
+tolerance = 0.01
+unbalanced = 0.001
+[boundary]
+lateral = "walls"
+pressure = 1e4
+[shear]
+axial_strain = 0.002
+inertial_number = 1e-4
+ramp_strain = 0.0002
+[output]
+record_every = 20
+energy = false
+)";
+  const double mu = 0.3;
+  const double psi = kPi / 3.0 + std::atan(mu);
+  for (const auto& [n, rows] : {std::pair{6, 12}, std::pair{20, 6}}) {
+    const std::string name = "hex_" + std::to_string(n) + "x" + std::to_string(rows);
+    const fs::path dir = out_dir(name);
+    const BiaxialCase c = load(text, {"specimen.long_row=" + std::to_string(n), "specimen.rows=" + std::to_string(rows)});
+    BiaxialRun run(c, {dir, true});
+    run.run(nlohmann::json::object());
+    const auto s1 = column(dir / "series.csv", "sigma1"), s3 = column(dir / "series.csv", "sigma3");
+    const auto unbalanced = column(dir / "series.csv", "unbalanced_ratio");
+    ASSERT_GT(s1.size(), 50u);
+    // The peak over quasi-static records (the collapse after it is dynamic).
+    double peak = 0.0;
+    for (std::size_t i = 0; i < s1.size(); ++i)
+      if (unbalanced[i] < 0.01) peak = std::max(peak, s1[i] / s3[i]);
+    const double expected = std::tan(psi) * (n - 1.0) / n * (std::sqrt(3.0) + 2.0 / (rows - 1.0));
+    RecordProperty("peak_ratio_" + name, std::to_string(peak));
+    EXPECT_NEAR(peak, expected, 0.015 * expected) << name;
+  }
+}

@@ -168,7 +168,8 @@ TEST(BiaxialStates, AStateThatDoesNotFitTheCaseIsRefused) {
   auto refused = [](const std::vector<std::string>& sets, const std::string& phrase) {
     SCOPED_TRACE(phrase);
     try {
-      BiaxialRun run(load(sets), {out_dir("refused"), true});
+      const BiaxialCase c = load(sets);
+      BiaxialRun run(c, {out_dir("refused"), true});
       ADD_FAILURE() << "accepted";
     } catch (const CaseError& e) {
       EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
@@ -183,7 +184,8 @@ TEST(BiaxialStates, AStateThatDoesNotFitTheCaseIsRefused) {
   refused({start_from(lateral), "world.dt_safety=0.3"}, "world.dt_safety");
   refused({start_from(consolidation), "boundary.pressure=2e5"}, "boundary.pressure");
   // The lateral boundary is installed after the consolidation state: it may change.
-  EXPECT_NO_THROW(BiaxialRun(load({start_from(consolidation), "boundary.lateral=grain_pressure"}), {out_dir("gp"), true}));
+  const BiaxialCase gp = load({start_from(consolidation), "boundary.lateral=grain_pressure"});
+  EXPECT_NO_THROW(BiaxialRun(gp, {out_dir("gp"), true}));
   // A missing file is a case error at loading; a damaged one an input error naming it.
   EXPECT_THROW(load({start_from(a.dir / "no_such_state.bin")}), CaseError);
   std::string bytes;
@@ -196,7 +198,8 @@ TEST(BiaxialStates, AStateThatDoesNotFitTheCaseIsRefused) {
   bytes[bytes.size() / 3] ^= 0x01;
   std::ofstream(damaged, std::ios::binary) << bytes;
   try {
-    BiaxialRun run(load({start_from(damaged)}), {out_dir("damaged"), true});
+    const BiaxialCase c = load({start_from(damaged)});
+    BiaxialRun run(c, {out_dir("damaged"), true});
     ADD_FAILURE() << "a damaged state was accepted";
   } catch (const InputError& e) {
     const std::string m = e.what();
