@@ -73,4 +73,14 @@ std::optional<TurningPoint> first_minimum(std::span<const double> x, std::span<c
   return std::nullopt;
 }
 
+double noise_level(std::span<const double> y) {
+  if (y.size() < 3) return 0.0;
+  double s = 0.0;
+  for (std::size_t i = 1; i + 1 < y.size(); ++i) {
+    const double d2 = y[i + 1] - 2.0 * y[i] + y[i - 1];
+    s += d2 * d2;
+  }
+  return std::sqrt(s / (6.0 * static_cast<double>(y.size() - 2)));
+}
+
 }  // namespace sb

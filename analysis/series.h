@@ -29,4 +29,11 @@ struct TurningPoint {
 // nullopt if y never descends and rises again.
 std::optional<TurningPoint> first_minimum(std::span<const double> x, std::span<const double> y, double tol = 0.0);
 
+// Standard deviation of the sample-to-sample noise on a series that is
+// smooth at the sampling scale: rms of the second differences over sqrt(6)
+// (for white noise of variance s^2, y[i+1] - 2 y[i] + y[i-1] has variance
+// 6 s^2; a smooth trend adds only its curvature times the spacing squared).
+// 0 for fewer than 3 samples. Used to set the tolerance of first_minimum.
+double noise_level(std::span<const double> y);
+
 }  // namespace sb

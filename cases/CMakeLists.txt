@@ -7,6 +7,7 @@ add_library(shearband_cases
   biaxial_states.cpp
   case_common.cpp
   case_reader.cpp
+  csl.cpp
   compression_case.cpp
   grain_pressure.cpp
   membrane.cpp

@@ -19,6 +19,9 @@
 // positive, zero at the start of shearing.
 #include "cases/biaxial_run.h"
 
+#include "analysis/critical_state.h"
+#include "analysis/fabric.h"
+#include "analysis/series.h"
 #include "analysis/stress.h"
 #include "cases/output.h"
 #include "clumps/replace.h"
@@ -376,6 +379,7 @@ BiaxialRun::State BiaxialRun::measure() const {
   s.sigma_lateral = lateral_ == Lateral::kWalls ? wall_lateral_stress() : p_lateral_;
   s.porosity = 1.0 - solid_area_ / s.area;
   s.coordination = 2.0 * static_cast<double>(gg.size()) / static_cast<double>(grains_.size());
+  s.fabric_deviator = gg.empty() ? 0.0 : fabric_tensor(gg).deviator;
   // Unbalanced-force ratio (PFC): mean |net force| on the grains over the
   // mean contact force on the grains.
   double unbalanced = 0.0;
@@ -557,6 +561,10 @@ nlohmann::json BiaxialRun::shear() {
   double max_inertial = 0.0, max_unbalanced = 0.0;
   std::vector<std::array<double, 3>> tail;  // (axial, q, stress_ratio) over the last 10%, for the residual
   std::vector<double> tail_porosity;
+  // Per record, for the critical-state measures (002 §5-6).
+  struct Track {
+    std::vector<double> axial, p, q, ratio, ev, e, fabric;
+  } track;
   State last = s0;
   const std::int64_t every = c_.output.record_every;
   auto record = [&]() {
@@ -602,6 +610,13 @@ nlohmann::json BiaxialRun::shear() {
       tail.push_back({axial, s.stress.q, s.stress.stress_ratio});
       tail_porosity.push_back(s.porosity);
     }
+    track.axial.push_back(axial);
+    track.p.push_back(s.stress.p);
+    track.q.push_back(s.stress.q);
+    track.ratio.push_back(s.stress.stress_ratio);
+    track.ev.push_back((a0_ - s.area) / a0_);
+    track.e.push_back(s.porosity / (1.0 - s.porosity));
+    track.fabric.push_back(s.fabric_deviator);
     max_inertial = std::max(max_inertial, s.inertial);
     if (axial > 0.5 * c_.shear.ramp_strain) max_unbalanced = std::max(max_unbalanced, s.unbalanced);
   };
@@ -643,7 +658,36 @@ nlohmann::json BiaxialRun::shear() {
   j["initial"] = {{"porosity", s0.porosity}, {"coordination", s0.coordination}, {"sxx", s0.stress.sigma(0, 0)},
                   {"syy", s0.stress.sigma(1, 1)}, {"width", s0.width}, {"height", s0.height}};
   j["final"] = {{"porosity", last.porosity}, {"axial_strain", axial}, {"q", last.stress.q},
-                {"coordination", last.coordination}};
+                {"coordination", last.coordination}, {"p", last.stress.p},
+                {"void_ratio", last.porosity / (1.0 - last.porosity)}, {"stress_ratio", last.stress.stress_ratio},
+                {"fabric_deviator", last.fabric_deviator}};
+  j["initial"]["p"] = s0.stress.p;
+  j["initial"]["void_ratio"] = s0.porosity / (1.0 - s0.porosity);
+  j["initial"]["fabric_deviator"] = s0.fabric_deviator;
+  // 002 §5: the phase transformation of a constant-volume run (dp = 0, the
+  // first minimum of p) and the characteristic state of a drained one
+  // (d eps_v = 0, the first maximum of the contraction), with the state
+  // there. A turn counts when it exceeds three times the series' own
+  // record-to-record noise (analysis/series.h noise_level): small specimens
+  // fluctuate by percents of p.
+  auto state_at = [&track](const TurningPoint& t) {
+    const auto i = static_cast<std::size_t>(t.index);
+    return nlohmann::json{{"axial_strain", t.x},           {"p", track.p[i]},
+                          {"q", track.q[i]},               {"stress_ratio", track.ratio[i]},
+                          {"void_ratio", track.e[i]},      {"volumetric_strain", track.ev[i]},
+                          {"fabric_deviator", track.fabric[i]}};
+  };
+  if (c_.shear.mode == ShearMode::kConstantVolume) {
+    const double tol = 3.0 * noise_level(track.p);
+    const auto pt = phase_transformation(track.axial, track.p, tol);
+    j["phase_transformation"] = pt ? state_at(*pt) : nlohmann::json(nullptr);
+    j["phase_transformation_tolerance_pa"] = tol;
+  } else {
+    const double tol = 3.0 * noise_level(track.ev);
+    const auto cs = characteristic_state(track.axial, track.ev, tol);
+    j["characteristic_state"] = cs ? state_at(*cs) : nlohmann::json(nullptr);
+    j["characteristic_state_tolerance"] = tol;
+  }
   j["strain_rate"] = strain_rate_;
   j["max_inertial_number"] = max_inertial;
   j["max_unbalanced_ratio"] = max_unbalanced;

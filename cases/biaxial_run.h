@@ -30,6 +30,7 @@ class BiaxialRun {
     double sigma_platen = 0.0;                     // Pa
     double sigma_lateral = 0.0;                    // Pa
     double porosity = 0.0, coordination = 0.0, unbalanced = 0.0, inertial = 0.0;
+    double fabric_deviator = 0.0;  // -, f1 - f2 of the grain-grain fabric tensor (002 Eq. 6, analysis/fabric.h)
   };
 
   // For tests: the world and the stages one by one.

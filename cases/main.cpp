@@ -4,9 +4,11 @@
 //   shearband render <out-dir>
 //   shearband bench [--threads N] [--n N] [--steps S] [--law none|iwashita_oda|rrlinear|rolling_friction]
 //                   [--clumps triangle|square] [--accumulators none|ledger|all]
+//   shearband csl <run-dir> <run-dir> ... [--form log|power] [--p-ref Pa] [--out file.json]
 #include "cases/bench.h"
 #include "cases/biaxial_outputs.h"
 #include "cases/case_reader.h"
+#include "cases/csl.h"
 #include "cases/output.h"
 #include "cases/run.h"
 #include "core/errors.h"
@@ -62,6 +64,16 @@ int main(int argc, char** argv) {
                     "per-step accumulators attached: none, ledger (energy) or all (ledger, dissipation map, polar)")
       ->check(CLI::IsMember({"none", "ledger", "all"}));
 
+  sb::cases::CslOptions csl_opts;
+  std::string csl_out;
+  auto* csl = app.add_subcommand("csl", "fit the critical-state line across finished biaxial runs (002 Eq. 8)");
+  csl->add_option("runs", csl_opts.runs, "output directories of finished runs")->required()->check(CLI::ExistingDirectory);
+  csl->add_option("--form", csl_opts.form, "log: e = e_G - lambda ln(p/p_ref); power: e = e_G - lambda (p/p_ref)^xi")
+      ->check(CLI::IsMember({"log", "power"}));
+  csl->add_option("--p-ref", csl_opts.p_ref, "reference pressure (Pa); default 1 kPa (log), 100 kPa (power)")
+      ->check(CLI::PositiveNumber);
+  csl->add_option("--out,-o", csl_out, "also write the result to this JSON file");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -86,6 +98,10 @@ int main(int argc, char** argv) {
       std::printf("%s: ok\n", case_file.c_str());
     } else if (*render) {
       sb::cases::render_outputs(render_dir);
+    } else if (*csl) {
+      const auto j = sb::cases::fit_csl_runs(csl_opts);
+      if (!csl_out.empty()) sb::cases::write_json(csl_out, j);
+      std::printf("%s\n", j.dump(1).c_str());
     } else if (*bench) {
       bench_opts.quiet = quiet;
       const auto j = sb::cases::run_bench(bench_opts);

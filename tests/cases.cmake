@@ -5,4 +5,5 @@ shearband_test(test_cases
   test_biaxial.cpp
   test_outputs.cpp
   test_checkpoint_cases.cpp
+  test_csl.cpp
   LIBS shearband_cases)

@@ -182,3 +182,20 @@ TEST(AnalysisCriticalState, VoidRatio) {
   EXPECT_NEAR(1 - solid, 0.0931, 5e-5);
   EXPECT_THROW(void_ratio(0.5, 0.8), InputError);
 }
+
+// White noise of sigma = 0.3 on a slow parabola: the second-difference
+// estimate returns sigma within 5% (10,000 samples: its own sampling error
+// is about 1%); a smooth series has next to none.
+TEST(AnalysisSeries, NoiseLevelOfWhiteNoiseOnATrend) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  std::vector<double> y, smooth;
+  for (int k = 0; k < 10000; ++k) {
+    const double x = 1e-4 * k;
+    smooth.push_back(100.0 - 20.0 * x + 50.0 * x * x);
+    y.push_back(smooth.back() + noise(rng));
+  }
+  EXPECT_NEAR(noise_level(y), 0.3, 0.015);
+  EXPECT_LT(noise_level(smooth), 1e-6);
+  EXPECT_EQ(noise_level(std::vector<double>{1.0, 2.0}), 0.0);
+}

@@ -132,9 +132,14 @@ TEST(Biaxial, MembraneConfinedSampleAtRestShowsThePressure) {
   EXPECT_NEAR(fx / (s.height * w.settings().thickness) / p, 1.0, 0.02);
 }
 
+// Also: this dense specimen contracts, then dilates; the summary's
+// characteristic state (002 §5.2, d eps_v = 0) is the largest contraction
+// of the recorded series before it, and the specimen dilates beyond the
+// noise tolerance after it.
 TEST(Biaxial, NoGrainLeavesTheMembraneDuringShear) {
   const BiaxialCase c = load(kRandomCase, {"shear.axial_strain=0.06"});
-  BiaxialRun run(c, {out_dir("leak"), true});
+  const fs::path dir = out_dir("leak");
+  BiaxialRun run(c, {dir, true});
   run.expand();
   run.consolidate("consolidation", 0);
   run.install_lateral();
@@ -147,6 +152,18 @@ TEST(Biaxial, NoGrainLeavesTheMembraneDuringShear) {
   for (Index g : run.grains())
     if (!inside(poly, run.world().bodies().pos[static_cast<std::size_t>(g)])) ++outside;
   EXPECT_EQ(outside, 0);
+
+  ASSERT_TRUE(summary.contains("characteristic_state"));
+  ASSERT_FALSE(summary["characteristic_state"].is_null());
+  const auto& cs = summary["characteristic_state"];
+  const double tol = summary["characteristic_state_tolerance"].get<double>();
+  const auto strain = column(dir / "series.csv", "axial_strain"), ev = column(dir / "series.csv", "volumetric_strain");
+  double before = -1.0;
+  for (std::size_t i = 0; i < ev.size() && strain[i] <= cs["axial_strain"].get<double>(); ++i)
+    before = std::max(before, ev[i]);
+  EXPECT_NEAR(cs["volumetric_strain"].get<double>(), before, tol);
+  EXPECT_LT(ev.back(), cs["volumetric_strain"].get<double>() - tol);
+  EXPECT_GT(cs["p"].get<double>(), 0.0);
 }
 
 // The platen servo (relax 0.05 of the error per step, core/controller.h)
