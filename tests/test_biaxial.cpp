@@ -254,8 +254,9 @@ TEST(Biaxial, RollingSettingsShowAPeakAndNoRollingIsStrongest) {
   EXPECT_GT(peak_none, peak_free);
 }
 
-// A regular hexagonal array of equal discs, long rows of n discs at the
-// bottom alternating with rows of n - 1 (003 §3), R rows (R even), relative
+// cases/verification/hex_sliding_limit.toml: a regular hexagonal array of
+// equal discs, long rows of n discs at the bottom alternating with rows of
+// n - 1 (003 §3), R rows (R even), relative
 // rotation locked (RRLCM, mu_r = 100) and frictionless platens and side
 // walls. Under vertical compression the horizontal contacts open first
 // (elastically T/N at the 60 deg contacts is then 0.577 k_s/k_n = 0.23 <
@@ -272,50 +273,17 @@ TEST(Biaxial, RollingSettingsShowAPeakAndNoRollingIsStrongest) {
 // 27% check the boundary terms; the elastic tilt of the contacts at 10 kPa
 // (~3e-4 rad) moves the ratio by under 1%.
 TEST(Biaxial, HexagonalArrayFailsAtTheRigidDiscSlidingLimit) {
-  const char* text = R"(
-[case]
-name = "hex_sliding"
-kind = "biaxial"
-seed = 1
-[world]
-local_damping = 0.0
-[specimen]
-kind = "hex"
-radius = 0.005
-long_row = 6
-rows = 12
-density = 2600
-[contact]
-law = "rrlinear"
-kn = 2.5e8
-ks = 1.0e8
-damping_n = 0.05
-damping_s = 0.05
-friction = 0.3
-mu_r = 100.0
-[contact.wall]
-friction = 0.0
-[preparation]
-local_damping = 0.5
-tolerance = 0.01
-unbalanced = 0.001
-[boundary]
-lateral = "walls"
-pressure = 1e4
-[shear]
-axial_strain = 0.002
-inertial_number = 1e-4
-ramp_strain = 0.0002
-[output]
-record_every = 20
-energy = false
-)";
+  std::ifstream file(std::string(SHEARBAND_SOURCE_DIR) + "/cases/verification/hex_sliding_limit.toml");
+  std::stringstream text;
+  text << file.rdbuf();
+  ASSERT_FALSE(text.str().empty());
   const double mu = 0.3;
   const double psi = kPi / 3.0 + std::atan(mu);
   for (const auto& [n, rows] : {std::pair{6, 12}, std::pair{20, 6}}) {
     const std::string name = "hex_" + std::to_string(n) + "x" + std::to_string(rows);
     const fs::path dir = out_dir(name);
-    const BiaxialCase c = load(text, {"specimen.long_row=" + std::to_string(n), "specimen.rows=" + std::to_string(rows)});
+    const BiaxialCase c =
+        load(text.str(), {"specimen.long_row=" + std::to_string(n), "specimen.rows=" + std::to_string(rows)});
     BiaxialRun run(c, {dir, true});
     run.run(nlohmann::json::object());
     const auto s1 = column(dir / "series.csv", "sigma1"), s3 = column(dir / "series.csv", "sigma3");

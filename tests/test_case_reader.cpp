@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 using namespace sb::cases;
@@ -97,4 +98,19 @@ TEST(CaseReader, OverridesAreAppliedAndValidated) {
   auto text_value = CaseReader::from_string(kCase, "t.toml");
   text_value.set("case.name=other");  // a bare word is a string
   EXPECT_EQ(text_value.text("case.name", ""), "other");
+}
+
+// Every case file shipped in cases/ validates (a renamed key or a changed
+// range breaks it here, not in a user's hands); there are at least the
+// quick, seed 001, seed 003 and verification cases.
+TEST(CaseReader, EveryShippedCaseFileValidates) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(SHEARBAND_SOURCE_DIR) + "/cases")) {
+    if (entry.path().extension() != ".toml") continue;
+    SCOPED_TRACE(entry.path().string());
+    auto r = CaseReader::from_file(entry.path().string());
+    EXPECT_NO_THROW(check_case(r));
+    ++files;
+  }
+  EXPECT_GE(files, 14);
 }
