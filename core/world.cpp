@@ -776,10 +776,13 @@ void World::check_energy() {
 // manual, "time step"). Dashpots shorten it: an explicit step of a damped
 // oscillator is stable for w dt < 2 (sqrt(1 + z^2) - z), z = C / (2 sqrt(K m));
 // each mode's step is (1/w)(sqrt(1 + z^2) - z), which tends to m / C when
-// the dashpot dominates (003's rolling dashpots, Table 2, do). Bodies
-// without contacts move freely and do not limit the step. If nothing
-// touches, the lightest body with one contact of the stiffest pair in the
-// table bounds it.
+// the dashpot dominates (003's rolling dashpots, Table 2, do).
+// Contacts that do not exist yet: every body is also bounded by the one
+// stiffest contact it could make, with any material in the scene (walls
+// included), for the estimate holds for the next dt_interval steps and a
+// contact made in between must not meet a step sized for softer ones. (A
+// packing confined by walls 1e7 times stiffer than its grains, as 002's,
+// blew up when the first grain touched a wall: test_energy.cpp.)
 double World::estimate_critical_dt() {
   auto rotational = [](double kn, double ks, double kr, const Vec2& l, const Vec2& n) {
     const double ln = l.dot(n), lxn = cross(l, n);
@@ -844,6 +847,39 @@ double World::estimate_critical_dt() {
           for (const std::size_t s : {a, b}) {
             const auto body = static_cast<std::size_t>(shapes_.body[s]);
             add(body, k_b, c - bodies_.pos[body], n);
+          }
+        }
+        // The stiffest single contact each body could make: each of its
+        // shapes against every material present, an equal disc or a wall.
+        {
+          std::vector<std::uint8_t> present(static_cast<std::size_t>(table.n_materials), 0);
+          std::vector<std::uint8_t> is_wall_material(present.size(), 0);
+          for (const auto m : shapes_.material) present[m] = 1;
+          for (std::size_t w = 0; w < walls_.material.size(); ++w)
+            if (walls_.active[w]) present[walls_.material[w]] = is_wall_material[walls_.material[w]] = 1;
+          for (std::size_t s = 0; s < shapes_.radius.size(); ++s) {
+            const auto b = static_cast<std::size_t>(shapes_.body[s]);
+            const double r = shapes_.radius[s];
+            const double lever = (shapes_.world_pos[s] - bodies_.pos[b]).norm() + r;
+            const bool centred = lever == r;  // a plain disc: l along n
+            for (std::size_t m = 0; m < present.size(); ++m) {
+              if (!present[m]) continue;
+              const auto& par = table.at(shapes_.material[s], static_cast<int>(m));
+              for (const bool wall : {false, true}) {
+                if (wall && !is_wall_material[m]) continue;
+                ContactInput in;
+                in.r_min = r;
+                in.r_eff = wall ? r : 0.5 * r;
+                in.inv_m_sum = bodies_.inv_mass[b] * (wall ? 1.0 : 2.0);
+                in.inv_i_sum = bodies_.inv_inertia[b] * (wall ? 1.0 : 2.0);
+                const PairStiffness k = stiffness_of<Law>(par, 0.0, in);
+                kt[b] = std::max(kt[b], std::max(k.kn, k.ks));
+                ct[b] = std::max(ct[b], std::max(k.cn, k.cs));
+                const double kl = centred ? k.ks : std::max(k.kn, k.ks), cl = centred ? k.cs : std::max(k.cn, k.cs);
+                kr[b] = std::max(kr[b], kl * lever * lever + k.kr);
+                cr[b] = std::max(cr[b], cl * lever * lever + k.cr);
+              }
+            }
           }
         }
         // The step of one mode of stiffness k, damping c, inertia m.

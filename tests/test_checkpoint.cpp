@@ -217,10 +217,10 @@ TEST(Checkpoint, ClumpsBondsAndEveryLawContinueBitForBit) {
     s.local_damping = 0.02;
     World a(s);
     fill_clumps(a, table);
-    a.run(1000);
+    a.run(1600);
     a.disable_wall(3);  // the left wall: the bonded chain holds the side now
     a.track_work(true);
-    a.run(500);
+    a.run(800);
     ASSERT_GT(a.count_contacts().particle_particle, 40);
     ASSERT_FALSE(a.walls().active[3]);
     auto b = restored(saved(a));

@@ -155,7 +155,18 @@ TEST(BiaxialStates, ShearingKeysOfTheResumedCaseApply) {
   const Straight& a = straight();
   const fs::path dir = out_dir("friction");
   const auto summary = run_case(load({start_from(a.dir / "state_lateral.bin"), "contact.friction=0.2"}), dir);
-  EXPECT_EQ(summary["initial"], a.summary["initial"]);  // the same specimen at the start of shearing
+  // The same specimen at the start of shearing. "initial" is measured after
+  // the first step under the shearing law, where a contact unloading by
+  // more than half meets the new cap: forces may differ in the last digits,
+  // the geometry not beyond round-off.
+  EXPECT_EQ(summary["stages"], a.summary["stages"]);
+  for (const char* key : {"porosity", "width", "height"})
+    EXPECT_NEAR(summary["initial"][key].get<double>(), a.summary["initial"][key].get<double>(),
+                1e-12 * a.summary["initial"][key].get<double>())
+        << key;
+  EXPECT_EQ(summary["initial"]["coordination"], a.summary["initial"]["coordination"]);
+  EXPECT_NEAR(summary["initial"]["p"].get<double>(), a.summary["initial"]["p"].get<double>(),
+              1e-5 * a.summary["initial"]["p"].get<double>());
   EXPECT_LT(summary["peak"]["q"].get<double>(), a.summary["peak"]["q"].get<double>());
 }
 

@@ -139,3 +139,64 @@ TEST(Energy, BodyWorkOfGravity) {
   EXPECT_NEAR(ledger.W_body / (m * 9.81 * drop), 1.0, 1e-9);
   EXPECT_LT(std::fabs(ledger.balance()), 1e-2 * ledger.W_body);
 }
+
+// 002's walls are 1e10 kN/m = 1e13 N/m against grain contacts of order
+// 1e4-1e6 N/m: an extreme stiffness ratio (1e7 here). The critical step
+// follows the wall mode (a disc on a wall has K >= k_wall, so the step is
+// at most sqrt(m / k_wall)), and a packing squeezed between such walls runs
+// stably at the estimated step, with the ledger closing within 1% of the
+// work put in.
+TEST(Energy, WallsTenMillionTimesStifferThanTheGrainsStayStable) {
+  WorldSettings s;
+  s.local_damping = 0.3;
+  s.dt_safety = 0.3;
+  World w(s);
+  // An 8 x 8 square array of equal discs, just touching each other and the walls.
+  const double L = 0.02, k_wall = 1e13;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) {
+      DiscDef d;
+      d.radius = 0.5 * L / 8;
+      d.position = Vec2((i + 0.5) * L / 8, (j + 0.5) * L / 8);
+      w.add_disc(d);
+    }
+  const Index top = w.add_wall({Vec2(-0.01, L), Vec2(L + 0.01, L), Vec2(0, 0), 1});
+  const Index right = w.add_wall({Vec2(L, -0.01), Vec2(L, L + 0.01), Vec2(0, 0), 1});
+  w.add_wall({Vec2(-0.01, 0), Vec2(L + 0.01, 0), Vec2(0, 0), 1});
+  w.add_wall({Vec2(0, -0.01), Vec2(0, L + 0.01), Vec2(0, 0), 1});
+  LinearLaw::Params grain, wall;
+  grain.normal = {1e6, 0.1, 0.0, true};
+  grain.tangential = {1e6, 0.1, 0.0, 0.5};
+  wall.normal = {k_wall, 0.1, 0.0, true};
+  wall.tangential = {k_wall, 0.1, 0.0, 0.0};  // frictionless walls (002)
+  LawTable<LinearLaw> table(2, grain);
+  table.set(0, 1, wall);
+  w.set_law(table);
+  w.track_work(true);
+  EnergyLedger ledger;
+  double m_min = 1e300, m_max = 0.0;
+  for (double m : w.bodies().mass) {
+    m_min = std::min(m_min, m);
+    m_max = std::max(m_max, m);
+  }
+  // Squeeze 1% from the top and the right in 40,000 steps.
+  w.step();
+  ledger.add(w.step_work());
+  const double speed = 0.01 * L / (40000 * w.dt());
+  for (int i = 0; i < 40000; ++i) {
+    w.walls().vel[top] = Vec2(0.0, -speed);
+    w.walls().vel[right] = Vec2(-speed, 0.0);
+    w.step();
+    ledger.add(w.step_work());
+  }
+  EXPECT_LE(w.critical_dt(), std::sqrt(m_max / k_wall));  // any disc on a wall bounds it
+  EXPECT_GT(w.critical_dt(), 0.1 * std::sqrt(m_min / k_wall));
+  const auto contacts = w.count_contacts();
+  EXPECT_GE(contacts.particle_wall, 16u);  // the rows against the moving walls at least
+  EXPECT_EQ(contacts.particle_particle, 112u);  // the whole array
+  EXPECT_GT(ledger.W_boundary, 0.0);
+  RecordProperty("balance_over_W", std::to_string(ledger.balance() / ledger.W_boundary));
+  EXPECT_LT(std::fabs(ledger.balance()), 0.01 * ledger.W_boundary)
+      << "W " << ledger.W_boundary << " E_strain " << ledger.E_strain << " E_kin " << ledger.E_kinetic << " slip "
+      << ledger.D_slip << " damp " << ledger.D_damp << " visc " << ledger.D_visc;
+}

@@ -147,7 +147,9 @@ TEST(Rolling, ElasticBelowTheLimitPlasticBeyond) {
 
 // The rolling spring is a rotational mode: for a two-disc contact whose
 // rotational mode is the stiffest, the critical step is
-// sqrt(I / (k_s rho^2 + k_r)), and a very stiff rolling spring lowers it.
+// sqrt(I / (k_s r^2 + k_r)) (the lever of the stiffest contact a disc could
+// make is its radius r; this one's is rho = r - overlap/2), and a very
+// stiff rolling spring lowers it.
 TEST(Rolling, RollingStiffnessEntersTheTimeStep) {
   const double r = 1e-3, ov = 1e-6, ks = 1e6, kr = 10.0;
   auto make = [&](auto params) {
@@ -171,10 +173,9 @@ TEST(Rolling, RollingStiffnessEntersTheTimeStep) {
   wl->step();
   wr->step();
   const double m = wl->bodies().mass[0], inertia = wl->bodies().inertia[0];
-  const double rho = r - 0.5 * ov;
   const double trans = std::sqrt(m / 1e6);
-  EXPECT_NEAR(wl->critical_dt(), std::min(trans, std::sqrt(inertia / (ks * rho * rho))), 1e-12 * trans);
-  EXPECT_NEAR(wr->critical_dt(), std::min(trans, std::sqrt(inertia / (ks * rho * rho + kr))), 1e-12 * trans);
+  EXPECT_NEAR(wl->critical_dt(), std::min(trans, std::sqrt(inertia / (ks * r * r))), 1e-12 * trans);
+  EXPECT_NEAR(wr->critical_dt(), std::min(trans, std::sqrt(inertia / (ks * r * r + kr))), 1e-12 * trans);
   EXPECT_LT(wr->critical_dt(), 0.5 * wl->critical_dt());
 }
 
