@@ -131,6 +131,8 @@ nlohmann::json run_bench_law(const BenchOptions& o) {
   bool shearing = false;
   double platen_speed = 0.0;
   w.set_controller([&](World& world) {
+    // As a biaxial run reads the ledger: the stored energy every 100 steps.
+    if (o.accumulators != "none" && world.step_index() % 100 == 0) world.measure_elastic_next_step();
     Walls& walls = world.walls();
     const double width = walls.p0[right].x() - walls.p0[left].x();
     const double height = walls.p0[top].y() - walls.p0[bottom].y();
@@ -161,7 +163,10 @@ nlohmann::json run_bench_law(const BenchOptions& o) {
   // Accumulators as a biaxial run attaches them (biaxial_outputs.cpp).
   std::optional<DissipationMap> map;
   std::optional<PolarAccumulator> polar;
-  if (o.accumulators != "none") w.track_work(true);
+  if (o.accumulators != "none") {
+    w.track_work(true);
+    w.elastic_energy_every_step(false);
+  }
   if (o.accumulators == "all") {
     const double pixel = 0.8e-3;  // m, 001 §4.3
     const int cells = static_cast<int>(std::ceil(1.2 * L / pixel));

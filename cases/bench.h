@@ -27,7 +27,8 @@ struct BenchOptions {
   std::string law = "none";     // none | iwashita_oda | rrlinear | rolling_friction
   std::string clumps = "none";  // none | triangle | square: n clumps of the template (001 Table 1)
   // Per-step accumulators attached during the timed steps: none | ledger
-  // (World::track_work) | all (the ledger, a 0.8 mm dissipation map as
+  // (World::track_work, the stored energy measured every 100 steps as a
+  // biaxial run records it) | all (the ledger, a 0.8 mm dissipation map as
   // 001 §4.3 and a 36-sector polar accumulator as 001 §4.4).
   std::string accumulators = "none";
 };

@@ -394,6 +394,7 @@ BiaxialRun::State BiaxialRun::measure() const {
 
 void BiaxialRun::step_recording() {
   world_.record_contacts_next_step();
+  world_.measure_elastic_next_step();
   world_.step();
 }
 
@@ -524,7 +525,11 @@ nlohmann::json BiaxialRun::shear() {
   // The energy ledger opens at the reference step, so the first row of
   // series.csv already holds E_0 (stored and kinetic energy at the start).
   EnergyLedger ledger;
-  if (c_.energy) world_.track_work(true);
+  if (c_.energy) {
+    world_.track_work(true);
+    // The stored energy is read at the records only (step_recording).
+    world_.elastic_energy_every_step(false);
+  }
   step_recording();
   if (c_.energy) ledger.add(world_.step_work());
   const State s0 = measure();
@@ -624,7 +629,10 @@ nlohmann::json BiaxialRun::shear() {
   const std::int64_t shear_start = world_.step_index();
   while (axial < c_.shear.final_strain) {
     const bool rec = (world_.step_index() + 1 - shear_start) % every == 0;
-    if (rec) world_.record_contacts_next_step();
+    if (rec) {
+      world_.record_contacts_next_step();
+      world_.measure_elastic_next_step();
+    }
     world_.step();
     if (c_.energy) ledger.add(world_.step_work());
     const double h = y_top() - y_bottom();
@@ -639,6 +647,7 @@ nlohmann::json BiaxialRun::shear() {
     }
   }
   world_.record_contacts_next_step();
+  world_.measure_elastic_next_step();
   world_.step();
   if (c_.energy) ledger.add(world_.step_work());
   axial = (h0_ - (y_top() - y_bottom())) / h0_;

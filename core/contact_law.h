@@ -46,6 +46,7 @@ struct ContactWork {
   double roll = 0.0;     // J, plastic rolling: <M> * plastic rotation (001 Eq. 8)
   double visc = 0.0;     // J, dashpots
   double elastic = 0.0;  // J, stored in the springs (normal, tangential, rolling)
+  bool want_elastic = true;  // sum `elastic` (World::elastic_energy_every_step)
 };
 
 // One elastic-perfectly-plastic spring with a dashpot, the total capped in
@@ -222,7 +223,8 @@ struct ContactLaw {
         work->visc += r.work_visc;
       }
     }
-    if constexpr (kWork) work->elastic += energy(p, h, n.fn, in);
+    if constexpr (kWork)
+      if (work->want_elastic) work->elastic += energy(p, h, n.fn, in);
     return out;
   }
 };

@@ -280,7 +280,7 @@ void World::bond_forces() {
     bodies_.force[bb] += f;
     bodies_.moment[ba] += cross(la, -f);
     bodies_.moment[bb] += cross(lb, f);
-    if (track_work_)
+    if (track_work_ && elastic_now_)
       elastic += 0.5 * bonds_.kn[k] * ov * ov + (bonds_.ks[k] > 0.0 ? 0.5 * r.fs * r.fs / bonds_.ks[k] : 0.0);
     bonds_.fn[k] = r.fn;
     if (keep != k) {
@@ -300,7 +300,7 @@ void World::bond_forces() {
     for (auto* v : {&bonds_.kn, &bonds_.ks, &bonds_.normal_strength, &bonds_.shear_strength, &bonds_.fs, &bonds_.fn})
       v->resize(keep);
   }
-  if (track_work_) work_.elastic += elastic;
+  if (track_work_ && elastic_now_) work_.elastic += elastic;
 }
 
 // --- geometry helpers ----------------------------------------------------
@@ -691,8 +691,12 @@ void World::step() {
   }
   if (track_work_) {
     const bool first = work_.first && !work_started_;
+    const double elastic = work_.elastic;
     work_ = StepWork{};
     work_.first = first;
+    elastic_now_ = elastic_every_ || elastic_next_ || first;
+    elastic_next_ = false;
+    if (!elastic_now_) work_.elastic = elastic;  // the last measured value
   }
   {
     PhaseTimer t{profile_.update_broadphase};

@@ -145,6 +145,15 @@ class World {
     track_work_ = on;
   }
   const StepWork& step_work() const { return work_; }
+  bool tracking_work() const { return track_work_; }
+  // The elastic energy of the contact springs (StepWork::elastic) is a
+  // state, needed only where it is read, and costs about a quarter of the
+  // bookkeeping. Every step by default; with every_step = false only on the
+  // first tracked step and on steps after measure_elastic_next_step(), and
+  // step_work().elastic keeps the last measured value in between (so an
+  // EnergyLedger balances exactly on the measured steps only).
+  void elastic_energy_every_step(bool every_step) { elastic_every_ = every_step; }
+  void measure_elastic_next_step() { elastic_next_ = true; }
   // The apply_loads phase: called once per step after the contact forces,
   // it sets external forces and moments in loads() (membrane pressure, a
   // prescribed moment, ...); they are added to the bodies and their work is
@@ -349,6 +358,8 @@ class World {
   bool initialized_ = false;
   bool plain_ = true;      // every body is one centred disc: shape i belongs to body i
   bool track_work_ = false;
+  bool elastic_every_ = true, elastic_next_ = false;
+  bool elastic_now_ = true;  // this step sums StepWork::elastic
   bool work_started_ = false;
   StepWork work_;
   double dt_ = 0.0;        // s

@@ -233,6 +233,7 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
     }
     const auto& p = params[mat[a] * nm + mat[b]];
     ContactWork cw;
+    cw.want_elastic = elastic_now_;
     const ContactOutput o = Law::template eval<kWork>(p, hs[k], in, &cw);
     const Vec2 f = o.fn * n + o.ft * t;  // on B
     if (ba != acc_body) {
@@ -328,6 +329,7 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
     }
     const auto& p = table.at(walls_.material[w], shapes_.material[s]);
     ContactWork cw;
+    cw.want_elastic = elastic_now_;
     const ContactOutput o = Law::template eval<kWork>(p, hist[k], in, &cw);
     const Vec2 f = o.fn * n + o.ft * t;  // on the disc
     bodies_.force[b] += f;

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
+#include <vector>
 
 using namespace sb;
 
@@ -199,4 +201,55 @@ TEST(Energy, WallsTenMillionTimesStifferThanTheGrainsStayStable) {
   EXPECT_LT(std::fabs(ledger.balance()), 0.01 * ledger.W_boundary)
       << "W " << ledger.W_boundary << " E_strain " << ledger.E_strain << " E_kin " << ledger.E_kinetic << " slip "
       << ledger.D_slip << " damp " << ledger.D_damp << " visc " << ledger.D_visc;
+}
+
+// The stored energy measured only on request: the same run (the motion does
+// not depend on the bookkeeping), the same ledger on the measured steps,
+// and in between step_work().elastic holds the last measured value.
+TEST(Energy, ElasticEnergyOnRequestMatchesEveryStep) {
+  auto run = [](bool every_step) {
+    WorldSettings s;
+    s.local_damping = 0.3;
+    World w(s);
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < 8; ++j) {
+        DiscDef d;
+        d.radius = 1.1e-3 + 0.1e-3 * ((i * 7 + j * 3) % 5) / 4.0;
+        d.position = Vec2((i + 0.5) * 2.5e-3, (j + 0.5) * 2.5e-3);
+        w.add_disc(d);
+      }
+    const Index top = w.add_wall({Vec2(-0.01, 0.02), Vec2(0.03, 0.02), Vec2(0, 0), 0});
+    w.add_wall({Vec2(-0.01, 0), Vec2(0.03, 0), Vec2(0, 0), 0});
+    w.add_wall({Vec2(0, -0.01), Vec2(0, 0.03), Vec2(0, 0), 0});
+    w.add_wall({Vec2(0.02, -0.01), Vec2(0.02, 0.03), Vec2(0, 0), 0});
+    LinearLaw::Params p;
+    p.normal = {1e6, 0.1, 0.0, true};
+    p.tangential = {1e6, 0.1, 0.0, 0.5};
+    w.set_law(LawTable<LinearLaw>(1, p));
+    w.track_work(true);
+    w.elastic_energy_every_step(every_step);
+    EnergyLedger ledger;
+    std::vector<double> measured, between;
+    for (int i = 0; i < 6000; ++i) {
+      w.walls().vel[top] = Vec2(0.0, -0.05);
+      const bool request = i % 1000 == 999;
+      if (request) w.measure_elastic_next_step();
+      w.step();
+      ledger.add(w.step_work());
+      if (request) measured.push_back(ledger.E_strain);
+      if (i % 1000 == 500) between.push_back(w.step_work().elastic);
+    }
+    return std::tuple{measured, between, ledger, w.bodies().pos};
+  };
+  const auto [m_every, b_every, l_every, x_every] = run(true);
+  const auto [m_req, b_req, l_req, x_req] = run(false);
+  EXPECT_EQ(x_every, x_req);
+  EXPECT_EQ(m_every, m_req);
+  ASSERT_EQ(m_req.size(), 6u);
+  EXPECT_GT(m_req.back(), 0.0);
+  // Between requests: the value of the last request (the first step's at first).
+  for (std::size_t k = 1; k < b_req.size(); ++k) EXPECT_EQ(b_req[k], m_req[k - 1]);
+  EXPECT_NE(b_req[3], b_every[3]);
+  EXPECT_EQ(l_every.balance(), l_req.balance());  // the last step was measured
+  EXPECT_LT(std::fabs(l_req.balance()), 0.01 * l_req.W_boundary);
 }

@@ -81,22 +81,29 @@ TEST(Runs, AFailedRunKeepsThePreviousResults) {
 // parameters set the step far below the plain law's, where a benchmark
 // would time a dashpot rather than the loop.
 TEST(Runs, EveryBenchmarkSceneRunsAtTheStepOfThePlainLaw) {
-  BenchOptions o;
-  o.n = 400;
-  o.steps = 50;
-  o.quiet = true;
-  const double dt_plain = run_bench(o)["dt"].get<double>();
-  for (const char* law : {"none", "iwashita_oda", "rrlinear", "rolling_friction"}) {
-    o.law = law;
-    const auto j = run_bench(o);
-    EXPECT_GT(j["contacts_per_particle"].get<double>(), 3.0) << law;
-    EXPECT_GT(j["dt"].get<double>(), 0.5 * dt_plain) << law;
-  }
-  o.law = "none";
-  for (const char* shape : {"triangle", "square"}) {
-    o.clumps = shape;
-    const auto j = run_bench(o);
-    EXPECT_GT(j["contacts_per_particle"].get<double>(), 3.0) << shape;
-    EXPECT_EQ(j["pebbles"].get<std::size_t>(), (std::string(shape) == "triangle" ? 3u : 4u) * 400u) << shape;
+  struct Scene {
+    std::string law, clumps;
+    std::size_t pebbles;  // shapes per body
+  };
+  const std::vector<Scene> scenes = {{"none", "none", 1},         {"iwashita_oda", "none", 1},
+                                     {"rrlinear", "none", 1},     {"rolling_friction", "none", 1},
+                                     {"none", "triangle", 3},     {"none", "square", 4}};
+  double dt_plain = 0.0;
+  for (const Scene& s : scenes) {
+    BenchOptions o;
+    o.n = 400;
+    o.steps = 50;
+    o.quiet = true;
+    o.law = s.law;
+    o.clumps = s.clumps;
+    const nlohmann::json j = run_bench(o);
+    const double dt = j.at("dt").get<double>();
+    if (dt_plain == 0.0) dt_plain = dt;  // the first scene: the plain law
+    EXPECT_GT(j.at("contacts_per_particle").get<double>(), 3.0) << s.law << " " << s.clumps;
+    if (s.clumps == "none") {
+      EXPECT_GT(dt, 0.5 * dt_plain) << s.law;
+    } else {
+      EXPECT_EQ(j.at("pebbles").get<std::size_t>(), s.pebbles * 400) << s.clumps;
+    }
   }
 }
