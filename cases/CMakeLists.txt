@@ -8,6 +8,7 @@ add_library(shearband_cases
   case_common.cpp
   case_reader.cpp
   csl.cpp
+  compare_plot.cpp
   compression_case.cpp
   grain_pressure.cpp
   membrane.cpp

@@ -5,9 +5,11 @@
 //   shearband bench [--threads N] [--n N] [--steps S] [--law none|iwashita_oda|rrlinear|rolling_friction]
 //                   [--clumps triangle|square] [--accumulators none|ledger|all]
 //   shearband csl <run-dir> <run-dir> ... [--form log|power] [--p-ref Pa] [--out file.json]
+//   shearband plot <run-dir> ... --y q --out fig.png [--x axial_strain] [--label a --label b ...] [--title t]
 #include "cases/bench.h"
 #include "cases/biaxial_outputs.h"
 #include "cases/case_reader.h"
+#include "cases/compare_plot.h"
 #include "cases/csl.h"
 #include "cases/output.h"
 #include "cases/run.h"
@@ -74,6 +76,17 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   csl->add_option("--out,-o", csl_out, "also write the result to this JSON file");
 
+  sb::cases::ComparePlotOptions plot_opts;
+  auto* plot = app.add_subcommand("plot", "draw one series.csv column of several finished runs on shared axes (PNG)");
+  plot->add_option("runs", plot_opts.runs, "output directories of finished runs")->required()->check(CLI::ExistingDirectory);
+  plot->add_option("--y", plot_opts.y, "series.csv column on the vertical axis (strains in %, stresses in kPa)");
+  plot->add_option("--x", plot_opts.x, "series.csv column on the horizontal axis");
+  plot->add_option("--label", plot_opts.labels, "legend text, one per run in order (default: the case names)");
+  plot->add_option("--title", plot_opts.title, "figure title");
+  plot->add_option("--width", plot_opts.width, "px")->check(CLI::Range(200, 8000));
+  plot->add_option("--height", plot_opts.height, "px")->check(CLI::Range(200, 8000));
+  plot->add_option("--out,-o", plot_opts.out, "PNG file to write")->required();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -102,6 +115,9 @@ int main(int argc, char** argv) {
       const auto j = sb::cases::fit_csl_runs(csl_opts);
       if (!csl_out.empty()) sb::cases::write_json(csl_out, j);
       std::printf("%s\n", j.dump(1).c_str());
+    } else if (*plot) {
+      sb::cases::draw_compare_plot(plot_opts);
+      std::printf("%s\n", plot_opts.out.c_str());
     } else if (*bench) {
       bench_opts.quiet = quiet;
       const auto j = sb::cases::run_bench(bench_opts);

@@ -6,4 +6,5 @@ shearband_test(test_cases
   test_outputs.cpp
   test_checkpoint_cases.cpp
   test_csl.cpp
+  test_compare_plot.cpp
   LIBS shearband_cases)
