@@ -95,7 +95,8 @@ std::vector<std::string> draw_compare_plot(const ComparePlotOptions& o) {
   for (const Run& r : runs) p.series.push_back({r.label, r.x, r.y, std::nullopt, false});
   p.x_label = ax.label;
   p.y_label = ay.label;
-  p.legend = o.y == "volumetric_strain" ? sr::LegendPlace::top_left : sr::LegendPlace::bottom_right;
+  // Dilation (volumetric strain < 0) falls to the right, a peak curve rises on the left.
+  p.legend = o.y == "volumetric_strain" ? sr::LegendPlace::bottom_left : sr::LegendPlace::bottom_right;
   sr::FigureOptions f;
   f.width = o.width;
   f.height = o.height;
