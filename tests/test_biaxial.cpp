@@ -218,41 +218,53 @@ TEST(Biaxial, ConstantVolumeRunKeepsTheArea) {
 // resisted (003's "no rolling" form of its law) peaks higher than the
 // free-rolling one (003 Fig. 7; 001 Fig. 4a for eta). 003's own Table 2
 // dashpots are left out here: on 1.6 mm discs they would need a step of
-// ~1e-9 s (the time-step estimate counts them, core/world.cpp).
-TEST(Biaxial, RollingSettingsShowAPeakAndNoRollingIsStrongest) {
-  struct Setting {
-    const char* name;
-    std::vector<std::string> sets;
-  };
-  const Setting settings[] = {
-      {"free", {}},
-      {"iwashita_oda", {"contact.law=iwashita_oda", "contact.eta=1e-4", "contact.membrane.eta=0.0"}},
-      {"rrlinear", {"contact.law=rrlinear", "contact.mu_r=0.3", "contact.membrane.mu_r=0.0"}},
-      {"rolling_friction",
-       {"contact.law=rolling_friction", "contact.k_r=8e6", "contact.mu_r=0.1", "contact.k_theta=1.0",
-        "contact.mu_theta=0.1", "contact.membrane.mu_r=0.0", "contact.membrane.mu_theta=0.0"}},
-      {"no_rolling",
-       {"contact.law=rolling_friction", "contact.k_r=8e7", "contact.mu_r=1.0", "contact.k_theta=10.0",
-        "contact.mu_theta=1.0", "contact.membrane.mu_r=0.0", "contact.membrane.mu_theta=0.0"}}};
-  double peak_free = 0.0, peak_none = 0.0;
-  for (const Setting& s : settings) {
-    std::vector<std::string> sets = s.sets;
-    sets.insert(sets.end(), {"shear.axial_strain=0.10", "output.record_every=100"});
-    const BiaxialCase c = load(kRandomCase, sets);
-    BiaxialRun run(c, {out_dir(std::string("rolling_") + s.name), true});
-    const auto r = run.run(nlohmann::json::object());
-    const double peak = r["peak"]["q"].get<double>();
-    const double at = r["peak"]["axial_strain_at_peak_q"].get<double>();
-    const double final_q = r["final"]["q"].get<double>();
-    RecordProperty(std::string("peak_q_") + s.name, std::to_string(peak));
-    RecordProperty(std::string("peak_strain_") + s.name, std::to_string(at));
-    EXPECT_LT(at, 0.095) << s.name;  // before the last 0.5% of the run
-    EXPECT_LT(final_q, 0.95 * peak) << s.name;
-    if (std::string(s.name) == "free") peak_free = peak;
-    if (std::string(s.name) == "no_rolling") peak_none = peak;
-  }
-  EXPECT_GT(peak_none, peak_free);
+// ~1e-9 s (the time-step estimate counts them, core/world.cpp). One test
+// per model, so that ctest runs them side by side.
+struct RollingSetting {
+  const char* name;
+  std::vector<std::string> sets;
+};
+
+const RollingSetting kRollingSettings[] = {
+    {"free", {}},
+    {"iwashita_oda", {"contact.law=iwashita_oda", "contact.eta=1e-4", "contact.membrane.eta=0.0"}},
+    {"rrlinear", {"contact.law=rrlinear", "contact.mu_r=0.3", "contact.membrane.mu_r=0.0"}},
+    {"rolling_friction",
+     {"contact.law=rolling_friction", "contact.k_r=8e6", "contact.mu_r=0.1", "contact.k_theta=1.0",
+      "contact.mu_theta=0.1", "contact.membrane.mu_r=0.0", "contact.membrane.mu_theta=0.0"}},
+    {"no_rolling",
+     {"contact.law=rolling_friction", "contact.k_r=8e7", "contact.mu_r=1.0", "contact.k_theta=10.0",
+      "contact.mu_theta=1.0", "contact.membrane.mu_r=0.0", "contact.membrane.mu_theta=0.0"}}};
+
+// Runs one setting to 10% axial strain; returns the summary.
+nlohmann::json run_rolling_setting(const RollingSetting& s) {
+  std::vector<std::string> sets = s.sets;
+  sets.insert(sets.end(), {"shear.axial_strain=0.10", "output.record_every=100"});
+  const BiaxialCase c = load(kRandomCase, sets);
+  BiaxialRun run(c, {out_dir(std::string("rolling_") + s.name), true});
+  return run.run(nlohmann::json::object());
 }
+
+class RollingSettings : public ::testing::TestWithParam<int> {};
+
+TEST_P(RollingSettings, ShowAPeak) {
+  const RollingSetting& s = kRollingSettings[GetParam()];
+  const auto r = run_rolling_setting(s);
+  const double peak = r["peak"]["q"].get<double>();
+  const double at = r["peak"]["axial_strain_at_peak_q"].get<double>();
+  RecordProperty(std::string("peak_q_") + s.name, std::to_string(peak));
+  RecordProperty(std::string("peak_strain_") + s.name, std::to_string(at));
+  EXPECT_LT(at, 0.095) << s.name;  // before the last 0.5% of the run
+  EXPECT_LT(r["final"]["q"].get<double>(), 0.95 * peak) << s.name;
+  if (std::string(s.name) == "no_rolling") {
+    // The free-rolling run of the same specimen, for the comparison.
+    const auto free = run_rolling_setting(kRollingSettings[0]);
+    EXPECT_GT(peak, free["peak"]["q"].get<double>());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Biaxial, RollingSettings, ::testing::Range(0, 5),
+                         [](const ::testing::TestParamInfo<int>& i) { return std::string(kRollingSettings[i.param].name); });
 
 // cases/verification/hex_sliding_limit.toml: a regular hexagonal array of
 // equal discs, long rows of n discs at the bottom alternating with rows of
