@@ -897,15 +897,9 @@ double World::estimate_critical_dt() {
           if (kt[i] > 0.0 || ct[i] > 0.0) best = std::min(best, mode(kt[i], ct[i], bodies_.mass[i]));
           if (kr[i] > 0.0 || cr[i] > 0.0) best = std::min(best, mode(kr[i], cr[i], bodies_.inertia[i]));
         }
-        if (!std::isfinite(best)) {
-          PairStiffness kmax;
-          for (const auto& p : table.params) kmax.kn = std::max(kmax.kn, std::max(p.normal.kn, p.tangential.ks));
-          double mmin = std::numeric_limits<double>::infinity();
-          for (double m : bodies_.mass) mmin = std::min(mmin, m);
-          if (std::isfinite(mmin) && kmax.kn > 0.0) best = std::sqrt(0.5 * mmin / kmax.kn);
-          if (!std::isfinite(best)) best = 1e-6;  // nothing to integrate
-        }
-        dt_crit_ = best;
+        // Every body with a shape has a bound above (validated tables have
+        // k_n > 0); without bodies there is nothing to integrate.
+        dt_crit_ = std::isfinite(best) ? best : 1e-6;
       },
       law_);
   return dt_crit_;
