@@ -27,7 +27,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <optional>
 
 namespace sb::cases {
@@ -286,9 +285,7 @@ void render_outputs(const fs::path& out_dir) {
   const fs::path manifest = out_dir / "figures.json";
   if (!fs::exists(manifest))
     throw std::runtime_error(manifest.string() + ": not found (the run asked for no figures: add a [figures] section)");
-  std::ifstream in(manifest);
-  const nlohmann::json j = nlohmann::json::parse(in);
-  draw_figures(out_dir, j);
+  draw_figures(out_dir, read_json(manifest));
 }
 
 }  // namespace sb::cases

@@ -1,6 +1,7 @@
 #include "cases/compare_plot.h"
 
 #include "cases/case_reader.h"
+#include "cases/output.h"
 #include "cases/outputs_csv.h"
 #include "cases/outputs_figures.h"
 
@@ -8,7 +9,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 
 #ifdef SHEARBAND_HAVE_RENDER
 #include "render/plots.h"
@@ -47,16 +47,14 @@ struct Run {
   std::vector<double> x, y;
 };
 
+// The legend text of a run: its case name, or the folder's name when the
+// summary cannot tell.
 std::string case_name(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  if (in) {
-    try {
-      const auto j = nlohmann::json::parse(in);
-      return j.at("case").at("case").at("name").get<std::string>();
-    } catch (const std::exception&) {
-    }
+  try {
+    return read_json(dir / "summary.json").at("case").at("case").at("name").get<std::string>();
+  } catch (const std::exception&) {
+    return dir.filename().string();
   }
-  return dir.filename().string();
 }
 
 }  // namespace

@@ -2,21 +2,20 @@
 
 #include "analysis/critical_state.h"
 #include "cases/case_reader.h"
+#include "cases/output.h"
 
 #include <filesystem>
-#include <fstream>
 
 namespace sb::cases {
 
 namespace {
 
+// A run's summary.json; a missing or damaged one is a user error.
 nlohmann::json read_summary(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw CaseError(file.string() + ": cannot be read (is it the output directory of a finished run?)");
   try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw CaseError(file.string() + ": not valid JSON: " + e.what());
+    return read_json(file);
+  } catch (const std::runtime_error& e) {
+    throw CaseError(std::string(e.what()) + " (is it the output directory of a finished run?)");
   }
 }
 

@@ -42,6 +42,9 @@ class SeriesWriter {
 // Write text to path atomically (temporary file, then rename).
 void write_atomic(const std::filesystem::path& path, const std::string& text);
 void write_json(const std::filesystem::path& path, const nlohmann::json& j);
+// Read a JSON file; std::runtime_error naming the path if it is missing or
+// not valid JSON.
+nlohmann::json read_json(const std::filesystem::path& path);
 
 // Shortest text that reads back to the same double (%.17g); used for every
 // number written, so outputs are bit-identical between identical runs and
