@@ -564,11 +564,10 @@ nlohmann::json BiaxialRun::shear() {
   Progress progress(opts_.quiet, c_.output.progress_every);
   double axial = 0.0, peak_q = -1e300, peak_q_strain = 0.0, peak_ratio = -1e300, peak_ratio_strain = 0.0;
   double max_inertial = 0.0, max_unbalanced = 0.0;
-  std::vector<std::array<double, 3>> tail;  // (axial, q, stress_ratio) over the last 10%, for the residual
-  std::vector<double> tail_porosity;
-  // Per record, for the critical-state measures (002 §5-6).
+  // Per record: the residual state (the last 10% of the run) and the
+  // critical-state measures (002 §5-6).
   struct Track {
-    std::vector<double> axial, p, q, ratio, ev, e, fabric;
+    std::vector<double> axial, p, q, ratio, ev, porosity, fabric;
   } track;
   State last = s0;
   const std::int64_t every = c_.output.record_every;
@@ -611,16 +610,12 @@ nlohmann::json BiaxialRun::shear() {
       peak_ratio = s.stress.stress_ratio;
       peak_ratio_strain = axial;
     }
-    if (axial > 0.9 * c_.shear.final_strain) {
-      tail.push_back({axial, s.stress.q, s.stress.stress_ratio});
-      tail_porosity.push_back(s.porosity);
-    }
     track.axial.push_back(axial);
     track.p.push_back(s.stress.p);
     track.q.push_back(s.stress.q);
     track.ratio.push_back(s.stress.stress_ratio);
     track.ev.push_back((a0_ - s.area) / a0_);
-    track.e.push_back(s.porosity / (1.0 - s.porosity));
+    track.porosity.push_back(s.porosity);
     track.fabric.push_back(s.fabric_deviator);
     max_inertial = std::max(max_inertial, s.inertial);
     if (axial > 0.5 * c_.shear.ramp_strain) max_unbalanced = std::max(max_unbalanced, s.unbalanced);
@@ -654,11 +649,14 @@ nlohmann::json BiaxialRun::shear() {
   record();
   series.commit();
 
+  std::vector<std::size_t> tail;  // the records of the last 10%
+  for (std::size_t i = 0; i < track.axial.size(); ++i)
+    if (track.axial[i] > 0.9 * c_.shear.final_strain) tail.push_back(i);
   double res_q = 0.0, res_ratio = 0.0, res_por = 0.0;
-  for (std::size_t i = 0; i < tail.size(); ++i) {
-    res_q += tail[i][1] / static_cast<double>(tail.size());
-    res_ratio += tail[i][2] / static_cast<double>(tail.size());
-    res_por += tail_porosity[i] / static_cast<double>(tail.size());
+  for (const std::size_t i : tail) {
+    res_q += track.q[i] / static_cast<double>(tail.size());
+    res_ratio += track.ratio[i] / static_cast<double>(tail.size());
+    res_por += track.porosity[i] / static_cast<double>(tail.size());
   }
   nlohmann::json j;
   j["peak"] = {{"q", peak_q}, {"axial_strain_at_peak_q", peak_q_strain}, {"stress_ratio", peak_ratio},
@@ -683,7 +681,7 @@ nlohmann::json BiaxialRun::shear() {
     const auto i = static_cast<std::size_t>(t.index);
     return nlohmann::json{{"axial_strain", t.x},           {"p", track.p[i]},
                           {"q", track.q[i]},               {"stress_ratio", track.ratio[i]},
-                          {"void_ratio", track.e[i]},      {"volumetric_strain", track.ev[i]},
+                          {"void_ratio", track.porosity[i] / (1.0 - track.porosity[i])},      {"volumetric_strain", track.ev[i]},
                           {"fabric_deviator", track.fabric[i]}};
   };
   if (c_.shear.mode == ShearMode::kConstantVolume) {
