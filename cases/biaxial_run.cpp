@@ -32,7 +32,6 @@
 #include "core/energy_ledger.h"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <fstream>
