@@ -171,8 +171,7 @@ void BiaxialOutputs::begin(World& world, const std::vector<Index>& grains, doubl
     });
     // The observer is called only while work is tracked; the runner
     // tracks it when output.energy is on, this makes sure of it (and
-    // leaves it on). The stored energy is not needed for the maps.
-    if (!world.tracking_work()) world.elastic_energy_every_step(false);
+    // leaves it on).
     world.track_work(true);
   }
 }

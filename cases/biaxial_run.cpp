@@ -524,11 +524,10 @@ nlohmann::json BiaxialRun::shear() {
   // The energy ledger opens at the reference step, so the first row of
   // series.csv already holds E_0 (stored and kinetic energy at the start).
   EnergyLedger ledger;
-  if (c_.energy) {
-    world_.track_work(true);
-    // The stored energy is read at the records only (step_recording).
-    world_.elastic_energy_every_step(false);
-  }
+  // The stored energy is read at the records only (step_recording), by the
+  // ledger and by nothing else while the dissipation maps track work.
+  world_.elastic_energy_every_step(false);
+  if (c_.energy) world_.track_work(true);
   step_recording();
   if (c_.energy) ledger.add(world_.step_work());
   const State s0 = measure();

@@ -145,7 +145,6 @@ class World {
     track_work_ = on;
   }
   const StepWork& step_work() const { return work_; }
-  bool tracking_work() const { return track_work_; }
   // The elastic energy of the contact springs (StepWork::elastic) is a
   // state, needed only where it is read, and costs about a quarter of the
   // bookkeeping. Every step by default; with every_step = false only on the
