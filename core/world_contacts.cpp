@@ -234,13 +234,18 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
       in.r_min = std::min(ra, rb);
     }
     if constexpr (Law::RollingPart::kNeedsEffectiveRadius) in.r_eff = ra * rb / rs;
+    // 1 / dist, for the rolling velocity and the rolling friction's force
+    // pair: one division where there were two (they cost a fifth of the
+    // rolling-friction loop).
+    [[maybe_unused]] double inv_dist = 0.0;  // 1/m
     if constexpr (Law::kNeedsRollingVelocity) {
       // kinematics.h: v_r = (u_A + u_B)/2, u_A = rho_A (Omega - w_A),
       // u_B = -rho_B (Omega - w_B), Omega the rate of turn of the line of
       // the disc centres.
+      inv_dist = 1.0 / dist;
       Vec2 dv = vel[bb] - vel[ba];
       if constexpr (!kPlain) dv += cross(om[bb], Vec2(spos[b] - bpos[bb])) - cross(om[ba], Vec2(spos[a] - bpos[ba]));
-      in.vr = rolling_velocity(dv.dot(t) / dist, om[ba], rha, om[bb], rhb);
+      in.vr = rolling_velocity(dv.dot(t) * inv_dist, om[ba], rha, om[bb], rhb);
     }
     const auto& p = params[mat[a] * nm + mat[b]];
     ContactWork cw;
@@ -253,30 +258,34 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
       acc_f.setZero();
       acc_m = 0.0;
     }
-    acc_f -= f;
-    force[bb] += f;
+    // Force on B's centre and the moments on A and B, scattered once.
+    Vec2 fb = f;
+    double ma, mb;  // N m
     if constexpr (kPlain) {
       // l_A = rha*n, l_B = -rhb*n; l x (ft*t) = (l.n)*ft since n x t = 1.
-      acc_m -= rha * o.ft + o.m;
-      moment[b] += -rhb * o.ft + o.m;
+      ma = -(rha * o.ft + o.m);
+      mb = -rhb * o.ft + o.m;
     } else {
-      acc_m += cross(la, -f) - o.m;
-      moment[bb] += cross(lb, f) + o.m;
+      ma = cross(la, -f) - o.m;
+      mb = cross(lb, f) + o.m;
     }
     if constexpr (Law::kNeedsRollingVelocity) {
       // The rolling friction force as the generalised force of v_r
       // (rolling_laws.h): torques -/+ rho f_r / 2, and for unequal radii a
       // force pair at the disc centres.
-      const Vec2 fc = ((rha - rhb) / (2.0 * dist) * o.fr) * t;  // on B's centre
-      acc_f -= fc;
-      force[bb] += fc;
-      acc_m -= 0.5 * rha * o.fr;
-      moment[bb] += 0.5 * rhb * o.fr;
+      const Vec2 fc = ((rha - rhb) * (0.5 * inv_dist) * o.fr) * t;  // on B's centre
+      fb += fc;
+      ma -= 0.5 * rha * o.fr;
+      mb += 0.5 * rhb * o.fr;
       if constexpr (!kPlain) {
-        acc_m += cross(Vec2(spos[a] - bpos[ba]), Vec2(-fc));
-        moment[bb] += cross(Vec2(spos[b] - bpos[bb]), fc);
+        ma += cross(Vec2(spos[a] - bpos[ba]), Vec2(-fc));
+        mb += cross(Vec2(spos[b] - bpos[bb]), fc);
       }
     }
+    acc_f -= fb;
+    force[bb] += fb;
+    acc_m += ma;
+    moment[bb] += mb;
     if constexpr (kRecord) {
       chunk.records->push_back({a, b, contact_point(spos[a], rha, n), n, ov, o.fn, o.ft, o.m, o.sliding, bpos[bb] - bpos[ba]});
     }
