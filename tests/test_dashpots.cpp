@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
+#include <string>
 #include <memory>
 
 using namespace sb;
@@ -135,9 +135,12 @@ TEST(Dashpots, NoRollingLatticeRunsAtTheSpringStep) {
     w->step();
     ledger.add(w->step_work());
   }
-  std::printf("dt %g (without rolling dashpots %g), inertia raised on %d bodies, up to x%g; W %g J, D_visc %g J, balance %g J\n",
-              w->dt(), free_dashpots->dt(), static_cast<int>(w->damped_inertia().rotational),
-              w->damped_inertia().max_inertia_factor, ledger.W_boundary, ledger.D_visc, ledger.balance());
+  // The figures the closing notes quote, kept in the test's XML record.
+  ::testing::Test::RecordProperty("dt", std::to_string(w->dt()));
+  ::testing::Test::RecordProperty("dt_without_rolling_dashpots", std::to_string(free_dashpots->dt()));
+  ::testing::Test::RecordProperty("bodies_inertia_raised", static_cast<int>(w->damped_inertia().rotational));
+  ::testing::Test::RecordProperty("max_inertia_factor", std::to_string(w->damped_inertia().max_inertia_factor));
+  ::testing::Test::RecordProperty("balance_over_work", std::to_string(ledger.balance() / ledger.W_boundary));
   EXPECT_GE(w->dt(), 0.5 * free_dashpots->dt());
   EXPECT_GT(w->damped_inertia().rotational, 0);
   for (std::size_t i = 0; i < w->bodies().size(); ++i) ASSERT_TRUE(std::isfinite(w->bodies().omega[i]));
