@@ -38,3 +38,11 @@ add_test(NAME Packages.ACheckWithoutEigenNamesIt
 set_tests_properties(Packages.EveryPackageTheBuildUsesIsInstalledByDepsSh PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(Packages.ACheckWithoutEigenNamesIt PROPERTIES
   PASS_REGULAR_EXPRESSION "from package libeigen3-dev, which is not installed by tests/deps.sh" SKIP_RETURN_CODE 77)
+
+# A build with rendering off drops OSMesa and libpng from the executable
+# (read from ldd and from the render-off tree's link line).
+if(SHEARBAND_RENDER)
+  add_test(NAME Render.OffBuildLinksNeitherOSMesaNorLibpng
+           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/check_render_off.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(Render.OffBuildLinksNeitherOSMesaNorLibpng PROPERTIES SKIP_RETURN_CODE 77)
+endif()
