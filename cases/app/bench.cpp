@@ -1,7 +1,11 @@
 #include "cases/app/bench.h"
 
+#include "analysis/contact_stats.h"
 #include "analysis/dissipation_map.h"
+#include "analysis/fabric.h"
 #include "analysis/polar_histogram.h"
+#include "analysis/snapshot.h"
+#include "analysis/stress.h"
 #include "cases/input/case_common.h"
 #include "cases/specimens/sample_random.h"
 #include "cases/specimens/scene.h"
@@ -181,12 +185,36 @@ nlohmann::json run_bench_law(const BenchOptions& o) {
       }
     });
   }
+  // Records as a biaxial run makes them (biaxial_shear.cpp): the contacts
+  // of one step in every `record_every`, analysed after that step.
+  const std::int64_t record_every = o.record_every >= 0 ? o.record_every : (o.accumulators == "all" ? 500 : 0);
+  std::int64_t records = 0;
+  double record_check = 0.0;  // a sum of the analysed values, printed so none is optimised away
+  auto analyse_record = [&]() {
+    const Snapshot s = make_snapshot(w, 0.0);
+    const Mat2 sigma = average_stress(s.contacts, L * L, ws.thickness);
+    const Coordination z = coordination(s);
+    const std::vector<double> edges{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+    const Histogram h = histogram(mobilisation(s, 0.5), edges);
+    const Anisotropy an = anisotropy(s.contacts);
+    record_check += stress_state(sigma).q + z.z_mech + h.mean + sliding_fraction(s) + an.a_n;
+    ++records;
+  };
   w.run(200);  // the platens start moving before timing
   const auto contacts0 = w.count_contacts();
   w.profile().reset();
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
-  w.run(o.steps);
+  if (record_every == 0) {
+    w.run(o.steps);
+  } else {
+    for (std::int64_t i = 1; i <= o.steps; ++i) {
+      const bool rec = i % record_every == 0;
+      if (rec) w.record_contacts_next_step();
+      w.step();
+      if (rec) analyse_record();
+    }
+  }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpu_seconds() - cpu0;
   const auto contacts1 = w.count_contacts();
@@ -218,7 +246,14 @@ nlohmann::json run_bench_law(const BenchOptions& o) {
   j["law"] = o.law;
   j["accumulators"] = o.accumulators;
   if (map) j["dissipation_total_J"] = map->total();
-  j["bytes_per_particle"] = (peak_rss_bytes() - rss0) / o.n;
+  j["record_every"] = record_every;
+  j["records"] = records;
+  if (records > 0) j["record_check"] = record_check;
+  // Memory: the peak resident set the scene added, per particle and per
+  // contact (at the end of the timed steps).
+  const double scene_bytes = peak_rss_bytes() - rss0;
+  j["bytes_per_particle"] = scene_bytes / o.n;
+  j["bytes_per_contact"] = scene_bytes / static_cast<double>(contacts1.particle_particle + contacts1.particle_wall);
   j["profile_s"] = {{"update_broadphase", p.update_broadphase}, {"contact_forces", p.contact_forces},
                     {"integrate", p.integrate},                 {"update_shapes", p.update_shapes},
                     {"boundary_control", p.boundary_control},   {"proxies_moved", p.proxies_moved},

@@ -31,6 +31,11 @@ struct BenchOptions {
   // biaxial run records it) | all (the ledger, a 0.8 mm dissipation map as
   // 001 §4.3 and a 36-sector polar accumulator as 001 §4.4).
   std::string accumulators = "none";
+  // Contacts recorded every this many timed steps, each record analysed as
+  // a biaxial run analyses its records (average stress, coordination,
+  // mobilisation histogram, sliding fraction, fabric anisotropy); 0: none.
+  // -1 (the default): 500 steps with accumulators "all", none otherwise.
+  std::int64_t record_every = -1;  // steps
 };
 
 // Runs the benchmark; the returned JSON is printed as the last line.

@@ -3,7 +3,7 @@
 //   shearband check <case.toml> [--set ...]
 //   shearband render <out-dir>
 //   shearband bench [--threads N] [--n N] [--steps S] [--law none|<contact.law>]
-//                   [--clumps triangle|square] [--accumulators none|ledger|all]
+//                   [--clumps triangle|square] [--accumulators none|ledger|all] [--record-every N]
 //   shearband csl <run-dir> <run-dir> ... [--form log|power] [--p-ref Pa] [--out file.json]
 //   shearband plot <run-dir> ... --y q --out fig.png [--x axial_strain] [--label a --label b ...] [--title t]
 #include "cases/app/bench.h"
@@ -66,6 +66,10 @@ int main(int argc, char** argv) {
   bench->add_option("--accumulators", bench_opts.accumulators,
                     "per-step accumulators attached: none, ledger (energy) or all (ledger, dissipation map, polar)")
       ->check(CLI::IsMember({"none", "ledger", "all"}));
+  bench->add_option("--record-every", bench_opts.record_every,
+                    "record and analyse the contacts every N timed steps (stress, coordination, mobilisation, "
+                    "fabric); 0 none; default 500 with --accumulators all, else none")
+      ->check(CLI::Range(static_cast<std::int64_t>(0), static_cast<std::int64_t>(1'000'000'000)));
 
   sb::cases::CslOptions csl_opts;
   std::string csl_out;
