@@ -82,6 +82,13 @@ struct WorldSettings {
   int dt_interval = 100;           // steps between re-estimates of the critical step
   double max_overlap_ratio = 0.5;  // overlap / smaller radius at which the run stops
   double max_move_ratio = 0.25;    // displacement per step / radius at which the run stops
+  // Dashpots the explicit step cannot carry (C dt / m > 0.5, 003 Table 2's
+  // rolling dashpots): false (default) shortens the step to carry them;
+  // true keeps the springs' step and raises those bodies' mass or inertia
+  // instead (density scaling, world_time_step.cpp "Dashpots"). Scaling
+  // changes the answer: 003's no-rolling lattice peaks 34% lower in q than
+  // with the short step (README.md "Dashpots and the time step").
+  bool scale_damped_inertia = false;
   int threads = 1;                 // OpenMP threads for the contact and integration loops (results
                                    // differ from one thread's by round-off, are repeatable for a given count)
 };

@@ -188,9 +188,9 @@ void fields(A&, T&) {}  // empty law parts (NoRolling, LinearNormal::History)
 template <class A, Is<WorldSettings> T>
 void fields(A& a, T& s) {
   auto& [thickness, gravity, local_damping, skin, skin_ratio, dt, dt_safety, dt_interval, max_overlap_ratio,
-         max_move_ratio, threads] = s;
+         max_move_ratio, scale_damped_inertia, threads] = s;
   all(a, thickness, gravity, local_damping, skin, skin_ratio, dt, dt_safety, dt_interval, max_overlap_ratio,
-      max_move_ratio, threads);
+      max_move_ratio, scale_damped_inertia, threads);
 }
 
 template <class A, Is<Bodies> T>

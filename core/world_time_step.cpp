@@ -53,17 +53,26 @@ constexpr double kMaxDampingPerStep = 0.5;  // -, C dt / m
 // packing confined by walls 1e7 times stiffer than its grains, as 002's,
 // blew up when the first grain touched a wall: test_energy.cpp.)
 //
-// Dashpots. The same sums over the dashpots (C_t, C_r) are kept for
-// raise_damped_inertia(), and do not shorten the step. An explicit step of
-// a damped oscillator (mass m, spring K, dashpot C on the half-step
-// velocity, the contact loop's) has the amplification matrix of trace
-// 2 - (w dt)^2 - C dt/m and determinant 1 - C dt/m, so it is stable for
-// C dt / m < 2 and (w dt)^2 + 2 C dt / m < 4: a dashpot stiffer than the
-// springs (003 Table 2's rolling dashpots on 5 mm discs: C_r dt / I ~ 20 at
-// the springs' step) would need the step cut to ~m / C, 21 times below the
-// springs' for 003's "no rolling" row. Instead, a body whose C dt / m would
-// exceed kMaxDampingPerStep is integrated with the mass (inertia) raised
-// to C dt / kMaxDampingPerStep. What this keeps: the dashpot force is still
+// Dashpots. The same sums over the dashpots (C_t, C_r) are kept. An
+// explicit step of a damped oscillator (mass m, spring K, dashpot C on the
+// half-step velocity, the contact loop's) has the amplification matrix of
+// trace 2 - (w dt)^2 - C dt/m and determinant 1 - C dt/m, so it is stable
+// for C dt / m < 2 and (w dt)^2 + 2 C dt / m < 4: a dashpot stiffer than
+// the springs (003 Table 2's rolling dashpots on 5 mm discs: C_r dt / I ~ 20
+// at the springs' step) needs the step cut to ~m / C, 21 times below the
+// springs' for 003's "no rolling" row. By default (the explicit reference)
+// the dashpots shorten the step so: each mode's step is
+// (1/w)(sqrt(1 + z^2) - z), z = C / (2 sqrt(K m)), which tends to m / C
+// when the dashpot dominates.
+// With WorldSettings::scale_damped_inertia the dashpots do not shorten the
+// step; instead, a body whose C dt / m would exceed kMaxDampingPerStep is
+// integrated with the mass (inertia) raised to C dt / kMaxDampingPerStep.
+// It is not the default because it changes the answer where it matters:
+// 003's perfect no-rolling lattice at I = 1e-3 to 4% strain peaks at
+// q = 1.86 MPa (0.48% strain) with the inertia raised x20.5, and at
+// 2.81 MPa (0.79%) with the explicit step (README.md "Dashpots and the time
+// step"). The argument below for why it should not was wrong for that
+// case; it is kept as the reasoning the option rests on. What this keeps: the dashpot force is still
 // C v, exact for motion slower than the step (a quasi-static test's: the
 // viscous resistance to a steady rate is unchanged), and the raised body's
 // relaxation time m'/C = dt / kMaxDampingPerStep is still far below any
@@ -189,11 +198,19 @@ double World::estimate_critical_dt() {
             }
           }
         }
-        // The step of one mode of stiffness k, inertia m (dashpots: above).
+        // The step of one mode of stiffness k, damping c, inertia m; with
+        // scale_damped_inertia the dashpots do not count (above).
+        const bool damped = !settings_.scale_damped_inertia;
+        auto mode = [damped](double k, double c, double m) {
+          if (!damped) c = 0.0;
+          if (k <= 0.0) return c > 0.0 ? m / c : std::numeric_limits<double>::infinity();
+          const double z = c / (2.0 * std::sqrt(k * m));
+          return std::sqrt(m / k) * (std::sqrt(1.0 + z * z) - z);
+        };
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t i = 0; i < nb; ++i) {
-          if (kt[i] > 0.0) best = std::min(best, std::sqrt(bodies_.mass[i] / kt[i]));
-          if (kr[i] > 0.0) best = std::min(best, std::sqrt(bodies_.inertia[i] / kr[i]));
+          if (kt[i] > 0.0 || (damped && ct[i] > 0.0)) best = std::min(best, mode(kt[i], ct[i], bodies_.mass[i]));
+          if (kr[i] > 0.0 || (damped && cr[i] > 0.0)) best = std::min(best, mode(kr[i], cr[i], bodies_.inertia[i]));
         }
         // Every body with a shape has a bound above (validated tables have
         // k_n > 0); without bodies there is nothing to integrate.
@@ -233,7 +250,7 @@ void World::raise_damped_inertia() {
   inv_mass_factor_.assign(nb, 1.0);
   inv_inertia_factor_.assign(nb, 1.0);
   inertia_raised_ = false;
-  if (dt_sums_.ct.size() != nb) return;
+  if (!settings_.scale_damped_inertia || dt_sums_.ct.size() != nb) return;
   for (std::size_t i = 0; i < nb; ++i) {
     // A kinematic degree of freedom is not integrated: nothing to raise.
     const std::uint8_t fixed = bodies_.fixed[i];

@@ -1,6 +1,8 @@
-// Dashpots do not set the step (core/world_time_step.cpp, "Dashpots"): a
-// body whose dashpots the explicit step cannot carry is integrated with its
-// mass or inertia raised, and the viscous force of slow motion is kept.
+// Dashpots and the step (core/world_time_step.cpp, "Dashpots"): by default
+// a dashpot the springs' step cannot carry shortens the step; with
+// WorldSettings::scale_damped_inertia the body is integrated at the
+// springs' step with its mass or inertia raised, and the viscous force of
+// slow motion is kept.
 #include "core/energy_ledger.h"
 #include "core/world.h"
 
@@ -28,9 +30,10 @@ RollingFrictionLaw::Params moment_dashpot(double c_theta) {
 
 // Disc B pressed against a fixed disc A, free to turn only, driven by a
 // constant moment T on B: I dw/dt = T - c w, so w -> T / c.
-std::unique_ptr<World> driven_pair(double c_theta, double torque, double dt = 0.0) {
+std::unique_ptr<World> driven_pair(double c_theta, double torque, double dt = 0.0, bool scale = true) {
   WorldSettings s;
   s.dt = dt;
+  s.scale_damped_inertia = scale;
   auto w = std::make_unique<World>(s);
   DiscDef a;
   a.radius = kR;
@@ -66,6 +69,20 @@ TEST(Dashpots, AStiffRollingDashpotKeepsTheSpringStepAndItsSteadyMoment) {
   EXPECT_NEAR(raised.max_inertia_factor, 2.0 * c * w->dt() / inertia, 1e-12 * raised.max_inertia_factor);
   w->run(3000);
   EXPECT_NEAR(w->bodies().omega[1], torque / c, 1e-12 * torque / c);
+}
+
+// The default: the dashpot sets the step. B can only turn and nothing but
+// the dashpot resists it, so its one mode's step is I / c (k = 0), and the
+// step is dt_safety (0.5) of it; nothing is raised and w -> T / c.
+TEST(Dashpots, ByDefaultAStiffDashpotShortensTheStep) {
+  const double c = 1.0, torque = 0.01;  // N m s/rad, N m
+  auto w = driven_pair(c, torque, 0.0, false);
+  w->step();
+  const double inertia = w->bodies().inertia[1];
+  EXPECT_NEAR(w->dt(), 0.5 * inertia / c, 1e-12 * inertia / c);
+  EXPECT_EQ(w->damped_inertia().rotational, 0);
+  w->run(2000);
+  EXPECT_NEAR(w->bodies().omega[1], torque / c, 1e-9 * torque / c);
 }
 
 // The explicit reference: at a step the dashpot allows (a tenth of I / c)
@@ -104,6 +121,7 @@ TEST(Dashpots, TheLedgerClosesWithRaisedInertia) {
 TEST(Dashpots, NoRollingLatticeRunsAtTheSpringStep) {
   auto build = [](double c_rolling) {
     WorldSettings s;
+    s.scale_damped_inertia = true;
     auto w = std::make_unique<World>(s);
     const int cols = 10, rows = 10;
     const double pitch = 2.0 * kR * (1.0 - 1e-4);  // slightly pressed: contacts from the start
@@ -143,7 +161,7 @@ TEST(Dashpots, NoRollingLatticeRunsAtTheSpringStep) {
   ::testing::Test::RecordProperty("balance_over_work", std::to_string(ledger.balance() / ledger.W_boundary));
   EXPECT_GE(w->dt(), 0.5 * free_dashpots->dt());
   EXPECT_GT(w->damped_inertia().rotational, 0);
-  for (std::size_t i = 0; i < w->bodies().size(); ++i) ASSERT_TRUE(std::isfinite(w->bodies().omega[i]));
+  for (std::size_t i = 0; i < static_cast<std::size_t>(w->bodies().size()); ++i) ASSERT_TRUE(std::isfinite(w->bodies().omega[i]));
   ASSERT_GT(ledger.W_boundary, 0.0);
   EXPECT_LT(std::fabs(ledger.balance()), 0.01 * ledger.W_boundary)
       << "W " << ledger.W_boundary << " D_visc " << ledger.D_visc << " E " << ledger.E_strain;

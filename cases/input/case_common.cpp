@@ -25,6 +25,10 @@ WorldSettings read_world(CaseReader& r) {
   w.dt_safety = r.number("world.dt_safety", 0.5, {0.0, 1.0, true, false}, "of the critical step");
   w.skin_ratio = r.number("world.skin_ratio", 0.1, Range::positive(), "of the smallest radius");
   w.max_overlap_ratio = r.number("world.max_overlap_ratio", 0.5, Range::positive(), "of the smaller radius");
+  // Off: dashpots the springs' step cannot carry shorten the step (the
+  // explicit reference); on: the step stays the springs' and those bodies'
+  // inertia is raised (core/world.h, README.md "Dashpots and the time step").
+  w.scale_damped_inertia = r.boolean("world.scale_damped_inertia", false);
   return w;
 }
 

@@ -354,6 +354,15 @@ nlohmann::json BiaxialRun::shear_summary(Shearing& sh) {
                          {"bodies_inertia_raised", track.raised.rotational},
                          {"max_mass_factor", track.raised.max_mass_factor},
                          {"max_inertia_factor", track.raised.max_inertia_factor}};
+  // Scaling changes the answer (README.md "Dashpots and the time step"):
+  // say so where the user looks, not only in the summary.
+  if (track.raised.translational > 0 || track.raised.rotational > 0)
+    std::fprintf(stderr,
+                 "warning: world.scale_damped_inertia raised the mass of %lld and the inertia of %lld bodies (up to "
+                 "x%.3g and x%.3g) to keep the springs' step: the answer differs from the explicit step's; leave it "
+                 "off for numbers to report\n",
+                 static_cast<long long>(track.raised.translational), static_cast<long long>(track.raised.rotational),
+                 track.raised.max_mass_factor, track.raised.max_inertia_factor);
   j["steps"] = world_.step_index();
   j["shear_steps"] = world_.step_index() - sh.start_step;
   j["dt"] = world_.dt();
