@@ -2,6 +2,7 @@
 # small accumulators (dissipation map, polar histogram). Reads core/ only.
 add_library(shearband_analysis
   contact_stats.cpp
+  convergence.cpp
   critical_state.cpp
   dissipation_map.cpp
   effective_strain.cpp

@@ -3,6 +3,9 @@ add_library(shearband_cases
   # the front end's commands (main.cpp is the executable's own)
   app/bench.cpp
   app/compare_plot.cpp
+  app/converge.cpp
+  app/converge_plot.cpp
+  app/converge_scenes.cpp
   app/csl.cpp
   app/run.cpp
   # reading and validating case files

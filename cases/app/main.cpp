@@ -6,8 +6,12 @@
 //                   [--clumps triangle|square] [--accumulators none|ledger|all]
 //   shearband csl <run-dir> <run-dir> ... [--form log|power] [--p-ref Pa] [--out file.json]
 //   shearband plot <run-dir> ... --y q --out fig.png [--x axial_strain] [--label a --label b ...] [--title t]
+//   shearband converge <case.toml> --knob key=v1,v2,... --out <dir> [--set ...] [--reference v]
+//   shearband converge --scene two_disc_impact|rolling_disc
 #include "cases/app/bench.h"
 #include "cases/app/compare_plot.h"
+#include "cases/app/converge.h"
+#include "cases/app/converge_scenes.h"
 #include "cases/app/csl.h"
 #include "cases/app/run.h"
 #include "cases/input/case_reader.h"
@@ -88,6 +92,21 @@ int main(int argc, char** argv) {
   plot->add_option("--height", plot_opts.height, "px")->check(CLI::Range(200, 8000));
   plot->add_option("--out,-o", plot_opts.out, "PNG file to write")->required();
 
+  sb::cases::ConvergeOptions conv_opts;
+  std::string conv_knob, conv_scene;
+  auto* converge = app.add_subcommand("converge", "work-precision: run a case for each value of one key, errors against "
+                                                  "the most accurate run (converge.csv, converge.png); or the "
+                                                  "integrator's observed order on an analytic --scene");
+  converge->add_option("case", conv_opts.case_file, "case file (TOML)")->check(CLI::ExistingFile);
+  converge->add_option("--knob", conv_knob, "the case key and its ladder: key=v1,v2,...");
+  converge->add_option("--out,-o", conv_opts.out, "output directory (runs/<value>/, converge.csv, converge.png)");
+  converge->add_option("--set", conv_opts.sets, "override a value in every run: section.key=value (repeatable)");
+  converge->add_option("--reference", conv_opts.reference, "the ladder value to measure errors against "
+                                                           "(default: the knob's most accurate end)");
+  converge->add_option("--scene", conv_scene, "instead of a case: the dt ladder of an analytic scene")
+      ->check(CLI::IsMember(sb::cases::scene_names()));
+  converge->add_flag("--quiet,-q", conv_opts.quiet, "no progress on stderr");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -119,6 +138,19 @@ int main(int argc, char** argv) {
     } else if (*plot) {
       sb::cases::draw_compare_plot(plot_opts);
       std::printf("%s\n", plot_opts.out.c_str());
+    } else if (*converge) {
+      if (!conv_scene.empty()) {
+        if (!conv_opts.case_file.empty() || !conv_knob.empty())
+          throw sb::cases::CaseError("converge: give either --scene or a case with --knob, not both");
+        std::printf("%s", sb::cases::scene_table(sb::cases::run_scene_ladder(conv_scene)).c_str());
+      } else {
+        if (conv_opts.case_file.empty() || conv_knob.empty() || conv_opts.out.empty())
+          throw sb::cases::CaseError("converge: needs <case.toml> --knob key=v1,v2,... --out <dir> (or --scene)");
+        conv_opts.knob = sb::cases::parse_knob(conv_knob);
+        const auto r = sb::cases::run_converge(conv_opts);
+        std::printf("%s", sb::cases::converge_table(conv_opts.knob.key, r).c_str());
+        std::printf("%s\n", (conv_opts.out / "converge.csv").c_str());
+      }
     } else if (*bench) {
       bench_opts.quiet = quiet;
       const auto j = sb::cases::run_bench(bench_opts);
