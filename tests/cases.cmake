@@ -10,3 +10,6 @@ shearband_test(test_cases
   test_sample_random.cpp
   test_quick_case.cpp
   LIBS shearband_cases)
+# `shearband converge` (issue 14): error measures, knob and reference rules,
+# the scenes' observed orders, a small ladder of the quick case.
+shearband_test(test_converge test_converge.cpp LIBS shearband_cases)
