@@ -154,6 +154,7 @@ TEST(Converge, ParseKnobRejectsBadLaddersWithACaseError) {
                           "shear.inertial_number=",     // no values
                           "shear.inertial_number=1e-3", // one value
                           "shear.inertial_number=1e-3,1e-3",    // repeated
+                          "shear.inertial_number=1e-3,0.001",   // the same number
                           "shear.inertial_number=1e-3,,1e-4",   // empty value
                           "shear.inertial_number=,1e-3,1e-4",   // empty first value
                           "shear.inertial_number=1e-3,1e-4,",   // empty last value

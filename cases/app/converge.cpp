@@ -104,6 +104,14 @@ Knob parse_knob(const std::string& text) {
   if (k.values.size() < 2)
     throw CaseError("converge --knob " + k.key + ": a ladder needs at least 2 values, got " +
                     std::to_string(k.values.size()));
+  // The same number written twice ("1e-3" and "0.001") is the same run.
+  for (std::size_t i = 0; i < k.values.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      const auto a = as_number(k.values[i]), b = as_number(k.values[j]);
+      if (a && b && *a == *b)
+        throw CaseError("converge --knob " + k.key + ": values '" + k.values[j] + "' and '" + k.values[i] +
+                        "' are the same number");
+    }
   return k;
 }
 

@@ -27,7 +27,8 @@ struct Knob {
 };
 
 // CaseError on a missing '=', an empty key or value, fewer than 2 values,
-// a value repeated or one that cannot name a folder.
+// a value repeated (as text, or as a number: "1e-3" and "0.001") or one
+// that cannot name a folder.
 Knob parse_knob(const std::string& text);
 
 // Every value of the ladder through the case check (run.h check_case) with
