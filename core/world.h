@@ -3,7 +3,9 @@
 // World::step() (world_step.cpp) runs named phases in this order, each
 // timed into StepProfile under the same name (README.md "Design: One time step"):
 //   initialize         first step only: materials checked, shapes placed,
-//                      the broadphase built, the first time step chosen
+//                      the broadphase built, no contact starting deeper
+//                      than max_overlap_ratio (InputError), the first time
+//                      step chosen
 //   update_shapes      only when shapes changed between steps (scale_body):
 //                      pebble positions from their bodies
 //   update_broadphase  re-insert proxies whose tight box left its fat box;
@@ -337,6 +339,7 @@ class World {
   void integrate_range(std::size_t i0, std::size_t i1, PrevForces* prev, IntegratePartial& p);
   void check_time_step();
   void raise_damped_inertia();
+  void check_start_overlaps() const;
   [[noreturn]] void fail_overlap(Index a, Index b, double overlap, double r) const;
   [[noreturn]] void fail_non_finite() const;
   [[noreturn]] void fail_too_fast(double limit) const;

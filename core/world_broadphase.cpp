@@ -78,6 +78,7 @@ void World::initialize() {
   for (Index s = 0; s < shapes_.size(); ++s) r_min = std::min(r_min, shapes_.radius[static_cast<std::size_t>(s)]);
   const double skin = settings_.skin > 0.0 ? settings_.skin : settings_.skin_ratio * (std::isfinite(r_min) ? r_min : kSkinRadiusWithoutShapes);
   build_broadphase(skin);
+  check_start_overlaps();
   initialized_ = true;
   moved_.clear();
 

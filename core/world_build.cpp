@@ -2,12 +2,14 @@
 // contact law, and the changes between stages (radius expansion, damping,
 // law parameters). Everything here validates its input (InputError naming
 // the offending value) and runs between steps, never inside one.
+#include "core/contact_geometry.h"
 #include "core/world.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 #include <string>
 
 namespace sb {
@@ -238,6 +240,43 @@ Index World::add_bond(const BondDef& d) {
   excluded_.insert(pair_key(d.a, d.b));
   if (initialized_) need_compact_ = true;
   return bonds_.size() - 1;
+}
+
+// The scene as built, before the first step: no contact may start deeper
+// than the overlap at which a run stops (max_overlap_ratio of the smaller
+// radius). Such a contact is a placement mistake (a disc put inside a wall
+// or on top of another), not an instability: the contact loop would stop
+// the first step with a message blaming stiffness, wall speed or time
+// step. Checked on the candidate pairs (every touching pair is one: their
+// fat boxes overlap), so bonded and excluded pairs and the pebbles of one
+// clump, which never make contacts, are not checked.
+void World::check_start_overlaps() const {
+  const double ratio = settings_.max_overlap_ratio;  // -
+  auto fail = [&](const std::string& what, double overlap, double r, const std::string& fix) {
+    std::ostringstream s;
+    s << what << " overlaps by " << overlap << " m, " << overlap / r << " of the smaller radius, before the first step"
+      << " (a run stops at max_overlap_ratio = " << ratio << "): " << fix;
+    throw InputError(s.str());
+  };
+  for (const Pair& p : pw_) {
+    const auto w = static_cast<std::size_t>(p.a), s = static_cast<std::size_t>(p.b);
+    const double r = shapes_.radius[s];  // m
+    const DiscWallGeometry g = disc_wall(walls_.p0[w], walls_.p1[w], shapes_.world_pos[s], r);
+    if (g.overlap > ratio * r)
+      fail("shape " + std::to_string(s) + " (body " + std::to_string(shapes_.body[s]) + ") starts inside wall " +
+               std::to_string(w) + ": it",
+           g.overlap, r, "place the disc clear of the wall (walls are two-sided: a centre beyond the wall is pushed out on that side)");
+  }
+  for (const Pair& p : pp_) {
+    const auto a = static_cast<std::size_t>(p.a), b = static_cast<std::size_t>(p.b);
+    const double rs = shapes_.radius[a] + shapes_.radius[b];  // m
+    const double dist = (shapes_.world_pos[b] - shapes_.world_pos[a]).norm();  // m
+    const double r = std::min(shapes_.radius[a], shapes_.radius[b]);          // m
+    if (contact_overlap(rs, dist) > ratio * r)
+      fail("shapes " + std::to_string(a) + " and " + std::to_string(b) + " start one inside the other: the pair",
+           contact_overlap(rs, dist), r,
+           "move them apart, or generate them smaller and grow them in place (radius expansion)");
+  }
 }
 
 }  // namespace sb

@@ -80,6 +80,25 @@ double World::estimate_critical_dt() {
     const double ln = l.dot(n), lxn = cross(l, n);
     return kn * lxn * lxn + ks * ln * ln + kr;
   };
+  // The shapes of s's body (s included) whose circle lies within
+  // max_overlap_ratio r_s of s's: |c_j - c_s| + |r_j - r_s|, the largest
+  // distance between the two circles, below it. It loops over the body's
+  // shapes for each shape, and the estimate calls it twice per shape: a
+  // cost of 2 sum_b n_b^2 per estimate (n_b the body's shapes), nothing for
+  // a one-shape body and a few operations per pebble for clumps of a few
+  // pebbles (the seeds' 3 and 4), which is what it assumes; a body of
+  // hundreds of pebbles would want a spatial lookup or cached counts.
+  auto stacked = [this](std::size_t s) {
+    const auto b = static_cast<std::size_t>(shapes_.body[s]);
+    const auto n = static_cast<std::size_t>(bodies_.shape_count[b]);
+    if (n == 1) return 1;
+    const auto j0 = static_cast<std::size_t>(bodies_.first_shape[b]);
+    const double reach = settings_.max_overlap_ratio * shapes_.radius[s];  // m
+    int m = 0;
+    for (std::size_t j = j0; j < j0 + n; ++j)
+      if ((shapes_.world_pos[j] - shapes_.world_pos[s]).norm() + std::fabs(shapes_.radius[j] - shapes_.radius[s]) < reach) ++m;
+    return m;
+  };
   const std::size_t nb = bodies_.pos.size();
   // Per-body sums, in storage kept from the last estimate (assign reuses it).
   std::vector<double>& kt = dt_sums_.kt;
@@ -156,6 +175,18 @@ double World::estimate_critical_dt() {
         }
         // The stiffest single contact each body could make: each of its
         // shapes against every material present, an equal disc or a wall.
+        // Pebbles of one clump that (nearly) coincide make one contact
+        // several times over: a neighbour touching pebble s touches every
+        // pebble of s's body whose circle lies within the overlap a run
+        // may reach of s's (stacked(), below), so a contact with s is m_s
+        // contacts, and m_s m_max with another stack (a wall: m_s). Left
+        // to the estimate of the contacts present, three coincident
+        // pebbles (9 k_n per neighbour) blew up between two estimates
+        // (tests/test_stability.cpp). Plain discs and the seeds' clumps
+        // (pebbles a radius apart, templates.h) have m = 1.
+        int stack_max = 1;  // -, over all shapes
+        if (!plain_)
+          for (std::size_t s = 0; s < shapes_.radius.size(); ++s) stack_max = std::max(stack_max, stacked(s));
         {
           std::vector<std::uint8_t>& present = dt_sums_.present;
           std::vector<std::uint8_t>& is_wall_material = dt_sums_.is_wall_material;
@@ -169,6 +200,7 @@ double World::estimate_critical_dt() {
             const double r = shapes_.radius[s];
             const double lever = (shapes_.world_pos[s] - bodies_.pos[b]).norm() + r;
             const bool centred = lever == r;  // a plain disc: l along n
+            const int stack = plain_ ? 1 : stacked(s);
             for (std::size_t m = 0; m < present.size(); ++m) {
               if (!present[m]) continue;
               const auto& par = table.at(shapes_.material[s], static_cast<int>(m));
@@ -179,7 +211,14 @@ double World::estimate_critical_dt() {
                 in.r_eff = wall ? r : 0.5 * r;
                 in.inv_m_sum = bodies_.inv_mass[b] * (wall ? 1.0 : 2.0);
                 in.inv_i_sum = bodies_.inv_inertia[b] * (wall ? 1.0 : 2.0);
-                const PairStiffness k = stiffness_of<Law>(par, 0.0, in);
+                PairStiffness k = stiffness_of<Law>(par, 0.0, in);
+                const double times = static_cast<double>(stack * (wall ? 1 : stack_max));  // contacts in one
+                k.kn *= times;
+                k.ks *= times;
+                k.kr *= times;
+                k.cn *= times;
+                k.cs *= times;
+                k.cr *= times;
                 kt[b] = std::max(kt[b], std::max(k.kn, k.ks));
                 ct[b] = std::max(ct[b], std::max(k.cn, k.cs));
                 const double kl = centred ? k.ks : std::max(k.kn, k.ks), cl = centred ? k.cs : std::max(k.cn, k.cs);
