@@ -56,25 +56,36 @@ struct ContactWork {
 
 // One elastic-perfectly-plastic spring with a dashpot, the total capped in
 // magnitude with its sign kept (003 Eq. 1: min(k U + c dU/dt, mu |f_n|)).
-// The spring is incremental: spring -= k * increment. While capped the
-// dashpot is inactive and the spring holds the capped value (PFC's slip
-// mode). plastic is the part of the increment the spring did not take:
+// The spring is incremental: spring -= k * increment. The spring itself is
+// held within the limit (it slips, PFC's slip mode, only as far as its own
+// trial value exceeds the limit); the dashpot then acts with what is left
+// of the limit, nothing while the spring is at it in the dashpot's
+// direction. plastic is the part of the increment the spring did not take:
 // increment = -(spring_new - spring_old)/k + plastic.
+// A dashpot never sets the spring: capping the total and storing that as
+// the spring (as this did up to issue 14) gave a spring pushed past zero by
+// a dominant dashpot (003 Table 2's c_theta = 1 N m s/rad against k_theta =
+// 2.5 N m/rad) the limit's value on the dashpot's side, energy no motion
+// paid for, booked as negative plastic dissipation (`shearband stability`,
+// the 003 row). Without a dashpot (dash = 0) this is what it always was.
 struct CappedSpring {
   double total;    // spring + dashpot, |total| <= limit
-  double spring;   // new spring value
-  double dash;     // dashpot part of total
+  double spring;   // new spring value, |spring| <= limit
+  double dash;     // dashpot part of total: the dashpot's force, or what the limit left of it
   double plastic;  // plastic increment, same unit as the increment
-  bool capped;
+  bool capped;     // the spring slipped or the total is at the limit
 };
 inline CappedSpring capped_spring(double spring_old, double k, double increment, double dash, double limit) {
   const double trial = spring_old - k * increment;
-  const double total = trial + dash;
+  const bool slips = std::fabs(trial) > limit;
+  const double spring = slips ? std::copysign(limit, trial) : trial;
+  const double total = spring + dash;
+  const double plastic = slips ? (k > 0.0 ? (spring - trial) / k : increment) : 0.0;
   if (std::fabs(total) > limit) {
     const double capped = std::copysign(limit, total);
-    return {capped, capped, 0.0, k > 0.0 ? (capped - trial) / k : increment, true};
+    return {capped, spring, capped - spring, k > 0.0 ? plastic : increment, true};
   }
-  return {total, trial, dash, 0.0, false};
+  return {total, spring, dash, plastic, slips};
 }
 
 struct ContactOutput {
