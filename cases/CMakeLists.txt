@@ -20,6 +20,7 @@ add_library(shearband_cases
   protocols/biaxial_shear.cpp
   protocols/biaxial_states.cpp
   protocols/compression_case.cpp
+  protocols/pressure_check.cpp
   # what a run writes
   outputs/biaxial_outputs.cpp
   outputs/biaxial_series.cpp

@@ -2,6 +2,7 @@
 #include "cases/protocols/biaxial_case.h"
 
 #include "cases/input/outputs_spec.h"
+#include "cases/protocols/pressure_check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -153,6 +154,7 @@ BiaxialCase load_biaxial(CaseReader& r, CaseInfo info) {
         break;
       }
   }
+  check_pressure_carried(r, c);
   return c;
 }
 
