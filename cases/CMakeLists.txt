@@ -5,6 +5,8 @@ add_library(shearband_cases
   app/compare_plot.cpp
   app/csl.cpp
   app/run.cpp
+  app/stability.cpp
+  app/stability_scenes.cpp
   # reading and validating case files
   input/case_common.cpp
   input/case_reader.cpp

@@ -10,3 +10,6 @@ shearband_test(test_cases
   test_sample_random.cpp
   test_quick_case.cpp
   LIBS shearband_cases)
+# `shearband stability` (issue 14): the hard scenes at their fast sizes and
+# the checks they rely on. Its own executable: ctest -L test_stability.
+shearband_test(test_stability test_stability.cpp LIBS shearband_cases)

@@ -6,10 +6,12 @@
 //                   [--clumps triangle|square] [--accumulators none|ledger|all]
 //   shearband csl <run-dir> <run-dir> ... [--form log|power] [--p-ref Pa] [--out file.json]
 //   shearband plot <run-dir> ... --y q --out fig.png [--x axial_strain] [--label a --label b ...] [--title t]
+//   shearband stability [--fast] [--out table.md]
 #include "cases/app/bench.h"
 #include "cases/app/compare_plot.h"
 #include "cases/app/csl.h"
 #include "cases/app/run.h"
+#include "cases/app/stability.h"
 #include "cases/input/case_reader.h"
 #include "cases/outputs/biaxial_outputs.h"
 #include "cases/outputs/output.h"
@@ -88,6 +90,12 @@ int main(int argc, char** argv) {
   plot->add_option("--height", plot_opts.height, "px")->check(CLI::Range(200, 8000));
   plot->add_option("--out,-o", plot_opts.out, "PNG file to write")->required();
 
+  sb::cases::StabilityOptions stability_opts;
+  auto* stability = app.add_subcommand(
+      "stability", "deliberately hard scenes at the engine's own step: stable or stopped with a diagnosis (Markdown table)");
+  stability->add_flag("--fast", stability_opts.fast, "the small sizes the tests run");
+  stability->add_option("--out,-o", stability_opts.out, "also write the table to this Markdown file");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -119,6 +127,8 @@ int main(int argc, char** argv) {
     } else if (*plot) {
       sb::cases::draw_compare_plot(plot_opts);
       std::printf("%s\n", plot_opts.out.c_str());
+    } else if (*stability) {
+      return sb::cases::stability_command(stability_opts);
     } else if (*bench) {
       bench_opts.quiet = quiet;
       const auto j = sb::cases::run_bench(bench_opts);
