@@ -81,6 +81,10 @@ struct IwashitaOdaRolling {
   static double stiffness(const Params& p, double fn, const ContactInput& in) {
     return p.bardet_huang ? 2.0 * in.r_min * std::fabs(fn) * p.jn : p.kr;
   }
+  // The spring slips only as far as its own moment exceeds the limit; the
+  // dashpot then acts with what the limit leaves (core/contact_law.h,
+  // capped_spring: a dashpot never sets the spring). Without C_r (001) this
+  // is the elastic-perfectly-plastic spring it always was.
   static RollingResult eval(const Params& p, History& h, double fn, const ContactInput& in) {
     const double k = stiffness(p, fn, in);
     const double dtheta = in.w_rel * in.dt;
@@ -88,18 +92,23 @@ struct IwashitaOdaRolling {
     const double trial = h.theta_el + dtheta;
     const double dash = -p.c_r * in.w_rel;
     const double limit = p.eta * std::fabs(fn);
-    double total = -k * trial + dash;
+    double spring = -k * trial;
     RollingResult r;
-    if (std::fabs(total) > limit) {
-      total = std::copysign(limit, total);
-      const double theta_new = k > 0.0 ? -total / k : h.theta_el;
+    if (std::fabs(spring) > limit) {
+      spring = std::copysign(limit, spring);
+      const double theta_new = k > 0.0 ? -spring / k : h.theta_el;
       const double plastic = trial - theta_new;
-      r.work_plastic = -0.5 * (m_old + total) * plastic;
+      r.work_plastic = -0.5 * (m_old + spring) * plastic;
       h.theta_el = theta_new;
     } else {
       h.theta_el = trial;
-      r.work_visc = -dash * dtheta;
     }
+    double total = spring + dash, applied = dash;  // N m, the dashpot's part
+    if (std::fabs(total) > limit) {
+      total = std::copysign(limit, total);
+      applied = total - spring;
+    }
+    r.work_visc = -applied * dtheta;
     r.m = total;
     return r;
   }

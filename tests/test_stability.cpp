@@ -5,7 +5,7 @@
 // (cases/protocols/pressure_check.h), the start-overlap check
 // (World::check_start_overlaps), the critical step of a clump whose pebbles
 // nearly coincide (core/world_time_step.cpp), the capped spring with a
-// dominant dashpot (core/contact_law.h).
+// dominant dashpot (core/contact_law.h) and Iwashita-Oda's (core/rolling_laws.h).
 #include "cases/app/run.h"
 #include "cases/app/stability.h"
 #include "cases/input/case_reader.h"
@@ -327,4 +327,34 @@ TEST(CappedSpring, ADominantDashpotNeverSetsTheSpring) {
   EXPECT_DOUBLE_EQ(p.dash, 0.0);
   EXPECT_DOUBLE_EQ(p.plastic, -0.2);
   EXPECT_TRUE(p.capped);
+}
+
+// The same for Iwashita-Oda's rolling moment with a viscous C_r (001 Eq. 4;
+// 0 in 001's runs): the dashpot never sets theta_el.
+TEST(CappedSpring, IwashitaOdaKeepsItsSpringUnderADominantDashpot) {
+  IwashitaOdaRolling::Params p;
+  p.bardet_huang = false;
+  p.kr = 1.0;   // N m/rad
+  p.eta = 1.0;  // m: limit eta |N| = 1 N m at N = 1 N
+  p.c_r = 1.0;  // N m s/rad
+  IwashitaOdaRolling::History h;
+  h.theta_el = -0.5;  // rad: spring moment +0.5 N m
+  ContactInput in;
+  in.w_rel = 3.0;  // rad/s: dashpot -3 N m
+  in.dt = 1e-9;    // s
+  in.r_min = 1e-3;
+  const RollingResult r = IwashitaOdaRolling::eval(p, h, 1.0, in);
+  EXPECT_DOUBLE_EQ(r.m, -1.0);                          // the total, capped
+  EXPECT_DOUBLE_EQ(h.theta_el, -0.5 + 3.0 * in.dt);     // the spring took the increment, its sign kept
+  EXPECT_DOUBLE_EQ(r.work_plastic, 0.0);
+  EXPECT_NEAR(r.work_visc, 1.5 * 3.0 * in.dt, 1e-16);  // J, the dashpot's part -1.5 N m over 3e-9 rad
+  // Without the dashpot: the elastic-perfectly-plastic spring.
+  p.c_r = 0.0;
+  h.theta_el = -0.9;
+  in.w_rel = -0.5 / in.dt;  // dtheta = -0.5: trial -1.4, moment 1.4 > 1
+  const RollingResult q = IwashitaOdaRolling::eval(p, h, 1.0, in);
+  EXPECT_DOUBLE_EQ(q.m, 1.0);
+  EXPECT_DOUBLE_EQ(h.theta_el, -1.0);
+  EXPECT_NEAR(q.work_plastic, -0.5 * (0.9 + 1.0) * (-1.4 + 1.0), 1e-15);  // 0.38 J
+  EXPECT_EQ(q.work_visc, 0.0);
 }
