@@ -8,6 +8,8 @@ add_library(shearband_cases
   app/converge_scenes.cpp
   app/csl.cpp
   app/run.cpp
+  app/stability.cpp
+  app/stability_scenes.cpp
   # reading and validating case files
   input/case_common.cpp
   input/case_reader.cpp
@@ -23,6 +25,7 @@ add_library(shearband_cases
   protocols/biaxial_shear.cpp
   protocols/biaxial_states.cpp
   protocols/compression_case.cpp
+  protocols/pressure_check.cpp
   # what a run writes
   outputs/biaxial_outputs.cpp
   outputs/biaxial_series.cpp

@@ -13,3 +13,6 @@ shearband_test(test_cases
 # `shearband converge` (issue 14): error measures, knob and reference rules,
 # the scenes' observed orders, a small ladder of the quick case.
 shearband_test(test_converge test_converge.cpp LIBS shearband_cases)
+# `shearband stability` (issue 14): the hard scenes at their fast sizes and
+# the checks they rely on. Its own executable: ctest -L test_stability.
+shearband_test(test_stability test_stability.cpp LIBS shearband_cases)

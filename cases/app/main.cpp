@@ -8,12 +8,14 @@
 //   shearband plot <run-dir> ... --y q --out fig.png [--x axial_strain] [--label a --label b ...] [--title t]
 //   shearband converge <case.toml> --knob key=v1,v2,... --out <dir> [--set ...] [--reference v]
 //   shearband converge --scene two_disc_impact|rolling_disc
+//   shearband stability [--fast] [--out table.md]
 #include "cases/app/bench.h"
 #include "cases/app/compare_plot.h"
 #include "cases/app/converge.h"
 #include "cases/app/converge_scenes.h"
 #include "cases/app/csl.h"
 #include "cases/app/run.h"
+#include "cases/app/stability.h"
 #include "cases/input/case_reader.h"
 #include "cases/outputs/biaxial_outputs.h"
 #include "cases/outputs/output.h"
@@ -110,6 +112,11 @@ int main(int argc, char** argv) {
   converge->add_option("--scene", conv_scene, "instead of a case: the dt ladder of an analytic scene")
       ->check(CLI::IsMember(sb::cases::scene_names()));
   converge->add_flag("--quiet,-q", conv_opts.quiet, "no progress on stderr");
+  sb::cases::StabilityOptions stability_opts;
+  auto* stability = app.add_subcommand(
+      "stability", "deliberately hard scenes at the engine's own step: stable or stopped with a diagnosis (Markdown table)");
+  stability->add_flag("--fast", stability_opts.fast, "the small sizes the tests run");
+  stability->add_option("--out,-o", stability_opts.out, "also write the table to this Markdown file");
 
   CLI11_PARSE(app, argc, argv);
 
@@ -155,6 +162,8 @@ int main(int argc, char** argv) {
         std::printf("%s", sb::cases::converge_table(conv_opts.knob.key, r).c_str());
         std::printf("%s\n", (conv_opts.out / "converge.csv").c_str());
       }
+    } else if (*stability) {
+      return sb::cases::stability_command(stability_opts);
     } else if (*bench) {
       bench_opts.quiet = quiet;
       const auto j = sb::cases::run_bench(bench_opts);
