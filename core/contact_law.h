@@ -22,6 +22,7 @@
 #include "core/law_keys.h"
 #include "core/types.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -75,17 +76,20 @@ struct CappedSpring {
   double plastic;  // plastic increment, same unit as the increment
   bool capped;     // the spring slipped or the total is at the limit
 };
+// The two caps are clamps (min/max, no branch): whether a rolling spring
+// is at its limit changes from one contact to the next at random, and a
+// mispredicted branch costs about as much as the rest of the spring. The
+// flags and the plastic part are for the energy ledger and the records
+// only; in the plain step the compiler drops them.
 inline CappedSpring capped_spring(double spring_old, double k, double increment, double dash, double limit) {
   const double trial = spring_old - k * increment;
-  const bool slips = std::fabs(trial) > limit;
-  const double spring = slips ? std::copysign(limit, trial) : trial;
-  const double total = spring + dash;
-  const double plastic = slips ? (k > 0.0 ? (spring - trial) / k : increment) : 0.0;
-  if (std::fabs(total) > limit) {
-    const double capped = std::copysign(limit, total);
-    return {capped, spring, capped - spring, k > 0.0 ? plastic : increment, true};
-  }
-  return {total, spring, dash, plastic, slips};
+  const double spring = std::min(std::max(trial, -limit), limit);  // |spring| <= limit, its sign kept
+  const double free_total = spring + dash;
+  const double total = std::min(std::max(free_total, -limit), limit);
+  const bool slips = spring != trial, capped = total != free_total;
+  double plastic = slips ? (k > 0.0 ? (spring - trial) / k : increment) : 0.0;
+  if (capped && !(k > 0.0)) plastic = increment;
+  return {total, spring, capped ? total - spring : dash, plastic, slips || capped};
 }
 
 struct ContactOutput {
