@@ -22,11 +22,7 @@
 #include <unistd.h>
 
 #ifdef SHEARBAND_HAVE_RENDER
-// LeakSanitizer (the asan preset): Mesa's OSMesaMakeCurrent allocates a
-// framebuffer record per context that OSMesaDestroyContext never frees
-// (converge.png; as in tests/test_render.cpp). Not ours; everything else is
-// still checked.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#include "lsan_mesa.h"
 #endif
 
 namespace fs = std::filesystem;

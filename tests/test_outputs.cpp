@@ -13,10 +13,7 @@
 #ifdef SHEARBAND_HAVE_RENDER
 #include "render/png_io.h"
 
-// LeakSanitizer (the asan preset): Mesa's OSMesaMakeCurrent allocates a
-// framebuffer record per context that OSMesaDestroyContext never frees (as
-// in tests/test_render.cpp). Not ours; everything else is still checked.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#include "lsan_mesa.h"
 #endif
 
 #include <gtest/gtest.h>

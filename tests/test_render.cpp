@@ -23,11 +23,7 @@
 
 namespace sr = sb::render;
 
-// LeakSanitizer (the asan preset) reads this hook: Mesa's OSMesaMakeCurrent
-// allocates a framebuffer record per context (~300 bytes) that
-// OSMesaDestroyContext never frees. Not ours to fix; everything else is
-// still checked.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#include "lsan_mesa.h"
 
 namespace {
 
