@@ -242,10 +242,15 @@ nlohmann::json BiaxialRun::quasi_static_report(const ShearTrack& track) const {
   const nlohmann::json unbalanced = ranges_above(track.axial, track.unbalanced, kQuasiStaticUnbalanced);
   const bool ok = inertial["axial_strain_ranges"].empty() && unbalanced["axial_strain_ranges"].empty();
   if (!ok) {
+    // Appended piece by piece: g++ 12 warns (-Wstringop-overflow, a false
+    // positive) on " " + std::string + ";" here.
     std::string m = "warning: the shearing was not quasi-static:";
-    if (!inertial["axial_strain_ranges"].empty()) m += " " + describe_ranges("inertial number", inertial) + ";";
-    if (!unbalanced["axial_strain_ranges"].empty())
-      m += " " + describe_ranges("unbalanced-force ratio", unbalanced) + ";";
+    for (const auto& [what, r] : {std::pair{"inertial number", &inertial}, std::pair{"unbalanced-force ratio", &unbalanced}})
+      if (!(*r)["axial_strain_ranges"].empty()) {
+        m += ' ';
+        m += describe_ranges(what, *r);
+        m += ';';
+      }
     m += " lower shear.inertial_number (or shear.strain_rate) for a quasi-static answer (summary.json \"quasi_static\")";
     std::fprintf(stderr, "%s\n", m.c_str());
   }
