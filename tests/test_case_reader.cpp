@@ -150,8 +150,9 @@ TEST(CaseReader, EveryLawReadsItsPartsKeys) {
         auto got = std::get<sb::LawTable<L>>(table).at(kGrain, m);
         EXPECT_EQ(got.normal.fields(), expect.normal.fields()) << name << " material " << m;
         EXPECT_EQ(got.tangential.fields(), expect.tangential.fields()) << name << " material " << m;
-        if constexpr (requires { got.rolling.fields(); })
+        if constexpr (requires { got.rolling.fields(); }) {
           EXPECT_EQ(got.rolling.fields(), expect.rolling.fields()) << name << " material " << m;
+        }
       }
       // Side walls are frictionless unless [contact.side_wall] says so.
       EXPECT_EQ(std::get<sb::LawTable<L>>(table).at(kGrain, kSideWall).tangential.mu, 0.0);

@@ -107,8 +107,12 @@ TEST(LawList, ExamplesAreInRange) {
   Laws::each([&]<class L>() {
     auto check = [&](const auto& part_keys) {
       for (const auto& k : part_keys) {
-        if (!(k.word && k.example_is_word)) EXPECT_TRUE(k.range.contains(k.example)) << k.name;
-        if (!k.required && !k.word) EXPECT_TRUE(k.range.contains(k.fallback)) << k.name;
+        if (!(k.word && k.example_is_word)) {
+          EXPECT_TRUE(k.range.contains(k.example)) << k.name;
+        }
+        if (!k.required && !k.word) {
+          EXPECT_TRUE(k.range.contains(k.fallback)) << k.name;
+        }
       }
     };
     check(L::NormalPart::kNumbers);
