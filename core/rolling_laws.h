@@ -81,35 +81,28 @@ struct IwashitaOdaRolling {
   static double stiffness(const Params& p, double fn, const ContactInput& in) {
     return p.bardet_huang ? 2.0 * in.r_min * std::fabs(fn) * p.jn : p.kr;
   }
-  // The spring slips only as far as its own moment exceeds the limit; the
-  // dashpot then acts with what the limit leaves (core/contact_law.h,
-  // capped_spring: a dashpot never sets the spring). Without C_r (001) this
+  // The capped spring of core/contact_law.h (capped_spring: the spring
+  // slips only as far as its own moment exceeds the limit, the dashpot acts
+  // with what the limit leaves). The spring is kept as an angle, theta_el,
+  // because Bardet-Huang's k follows f_n: the trial moment is formed here
+  // and passed as the old spring with no increment. Without C_r (001) this
   // is the elastic-perfectly-plastic spring it always was.
   static RollingResult eval(const Params& p, History& h, double fn, const ContactInput& in) {
     const double k = stiffness(p, fn, in);
     const double dtheta = in.w_rel * in.dt;
     const double m_old = -k * h.theta_el;
-    const double trial = h.theta_el + dtheta;
-    const double dash = -p.c_r * in.w_rel;
-    const double limit = p.eta * std::fabs(fn);
-    double spring = -k * trial;
+    const double trial = h.theta_el + dtheta;  // rad
+    const double m_trial = -k * trial;         // N m
+    const CappedSpring c = capped_spring(m_trial, k, 0.0, -p.c_r * in.w_rel, p.eta * std::fabs(fn));
     RollingResult r;
-    if (std::fabs(spring) > limit) {
-      spring = std::copysign(limit, spring);
-      const double theta_new = k > 0.0 ? -spring / k : h.theta_el;
-      const double plastic = trial - theta_new;
-      r.work_plastic = -0.5 * (m_old + spring) * plastic;
-      h.theta_el = theta_new;
+    if (c.spring != m_trial) {  // slipped (k > 0: with k = 0 the trial moment is 0)
+      h.theta_el = -c.spring / k;
+      r.work_plastic = -0.5 * (m_old + c.spring) * (trial - h.theta_el);
     } else {
       h.theta_el = trial;
     }
-    double total = spring + dash, applied = dash;  // N m, the dashpot's part
-    if (std::fabs(total) > limit) {
-      total = std::copysign(limit, total);
-      applied = total - spring;
-    }
-    r.work_visc = -applied * dtheta;
-    r.m = total;
+    r.work_visc = -c.dash * dtheta;
+    r.m = c.total;
     return r;
   }
   static double energy(const Params& p, const History& h, double fn, const ContactInput& in) {

@@ -399,6 +399,7 @@ class World {
   struct CriticalStepSums {
     std::vector<double> kt, kr, ct, cr;  // N/m, N m/rad, N s/m, N m s/rad
     std::vector<std::uint8_t> present, is_wall_material;  // per material
+    std::vector<int> stack;  // per shape, clumps only: its body's shapes it coincides with (itself included)
   } dt_sums_;
   // Per body, mass / integration mass and inertia / integration inertia
   // (1 unless a dashpot needs more, raise_damped_inertia()); the integrator

@@ -71,10 +71,10 @@ constexpr double kMaxDampingPerStep = 0.5;  // -, C dt / m
 // 003's perfect no-rolling lattice at I = 1e-3 to 4% strain peaks at
 // q = 1.86 MPa (0.48% strain) with the inertia raised x20.5, and at
 // 2.81 MPa (0.79%) with the explicit step (README.md "Dashpots and the time
-// step"). The argument below for why it should not was wrong for that
-// case; it is kept as the reasoning the option rests on. What this keeps: the dashpot force is still
-// C v, exact for motion slower than the step (a quasi-static test's: the
-// viscous resistance to a steady rate is unchanged), and the raised body's
+// step"), although the reasoning it rests on says it should not: the
+// dashpot force is still C v, exact for motion slower than the step (a
+// quasi-static test's: the viscous resistance to a steady rate is
+// unchanged), and the raised body's
 // relaxation time m'/C = dt / kMaxDampingPerStep is still far below any
 // loading time, so its motion stays over-damped as the real one is. What
 // it changes: the body's inertia in motions as fast as the step, which the
@@ -91,12 +91,11 @@ double World::estimate_critical_dt() {
   };
   // The shapes of s's body (s included) whose circle lies within
   // max_overlap_ratio r_s of s's: |c_j - c_s| + |r_j - r_s|, the largest
-  // distance between the two circles, below it. It loops over the body's
-  // shapes for each shape, and the estimate calls it twice per shape: a
-  // cost of 2 sum_b n_b^2 per estimate (n_b the body's shapes), nothing for
-  // a one-shape body and a few operations per pebble for clumps of a few
-  // pebbles (the seeds' 3 and 4), which is what it assumes; a body of
-  // hundreds of pebbles would want a spatial lookup or cached counts.
+  // distance between the two circles, below it. A loop over the body's
+  // shapes for each shape, once per estimate: sum_b n_b^2 (n_b the body's
+  // shapes), a few operations per pebble for clumps of a few pebbles (the
+  // seeds' 3 and 4), which is what it assumes; a body of hundreds of
+  // pebbles would want a spatial lookup or counts cached with the template.
   auto stacked = [this](std::size_t s) {
     const auto b = static_cast<std::size_t>(shapes_.body[s]);
     const auto n = static_cast<std::size_t>(bodies_.shape_count[b]);
@@ -193,9 +192,12 @@ double World::estimate_critical_dt() {
         // pebbles (9 k_n per neighbour) blew up between two estimates
         // (tests/test_stability.cpp). Plain discs and the seeds' clumps
         // (pebbles a radius apart, templates.h) have m = 1.
-        int stack_max = 1;  // -, over all shapes
-        if (!plain_)
-          for (std::size_t s = 0; s < shapes_.radius.size(); ++s) stack_max = std::max(stack_max, stacked(s));
+        std::vector<int>& stack = dt_sums_.stack;  // -, per shape (clumps only)
+        int stack_max = 1;                         // -, over all shapes
+        if (!plain_) {
+          stack.resize(shapes_.radius.size());
+          for (std::size_t s = 0; s < stack.size(); ++s) stack_max = std::max(stack_max, stack[s] = stacked(s));
+        }
         {
           std::vector<std::uint8_t>& present = dt_sums_.present;
           std::vector<std::uint8_t>& is_wall_material = dt_sums_.is_wall_material;
@@ -209,7 +211,7 @@ double World::estimate_critical_dt() {
             const double r = shapes_.radius[s];
             const double lever = (shapes_.world_pos[s] - bodies_.pos[b]).norm() + r;
             const bool centred = lever == r;  // a plain disc: l along n
-            const int stack = plain_ ? 1 : stacked(s);
+            const int stack_s = plain_ ? 1 : stack[s];
             for (std::size_t m = 0; m < present.size(); ++m) {
               if (!present[m]) continue;
               const auto& par = table.at(shapes_.material[s], static_cast<int>(m));
@@ -221,7 +223,7 @@ double World::estimate_critical_dt() {
                 in.inv_m_sum = bodies_.inv_mass[b] * (wall ? 1.0 : 2.0);
                 in.inv_i_sum = bodies_.inv_inertia[b] * (wall ? 1.0 : 2.0);
                 PairStiffness k = stiffness_of<Law>(par, 0.0, in);
-                const double times = static_cast<double>(stack * (wall ? 1 : stack_max));  // contacts in one
+                const double times = static_cast<double>(stack_s * (wall ? 1 : stack_max));  // contacts in one
                 k.kn *= times;
                 k.ks *= times;
                 k.kr *= times;
@@ -239,17 +241,16 @@ double World::estimate_critical_dt() {
         }
         // The step of one mode of stiffness k, damping c, inertia m; with
         // scale_damped_inertia the dashpots do not count (above).
-        const bool damped = !settings_.scale_damped_inertia;
-        auto mode = [damped](double k, double c, double m) {
-          if (!damped) c = 0.0;
+        auto mode = [](double k, double c, double m) {
           if (k <= 0.0) return c > 0.0 ? m / c : std::numeric_limits<double>::infinity();
           const double z = c / (2.0 * std::sqrt(k * m));
           return std::sqrt(m / k) * (std::sqrt(1.0 + z * z) - z);
         };
+        const double counted = settings_.scale_damped_inertia ? 0.0 : 1.0;  // -, the dashpots' share in the step
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t i = 0; i < nb; ++i) {
-          if (kt[i] > 0.0 || (damped && ct[i] > 0.0)) best = std::min(best, mode(kt[i], ct[i], bodies_.mass[i]));
-          if (kr[i] > 0.0 || (damped && cr[i] > 0.0)) best = std::min(best, mode(kr[i], cr[i], bodies_.inertia[i]));
+          best = std::min(best, mode(kt[i], counted * ct[i], bodies_.mass[i]));
+          best = std::min(best, mode(kr[i], counted * cr[i], bodies_.inertia[i]));
         }
         // Every body with a shape has a bound above (validated tables have
         // k_n > 0); without bodies there is nothing to integrate.
@@ -286,10 +287,10 @@ void World::check_time_step() {
 // estimate's dashpot sums C_t, C_r; "Dashpots" above).
 void World::raise_damped_inertia() {
   const std::size_t nb = bodies_.pos.size();
+  inertia_raised_ = false;  // the integrator and the checkpoint read the factors only when set
+  if (!settings_.scale_damped_inertia || dt_sums_.ct.size() != nb) return;
   inv_mass_factor_.assign(nb, 1.0);
   inv_inertia_factor_.assign(nb, 1.0);
-  inertia_raised_ = false;
-  if (!settings_.scale_damped_inertia || dt_sums_.ct.size() != nb) return;
   for (std::size_t i = 0; i < nb; ++i) {
     // A kinematic degree of freedom is not integrated: nothing to raise.
     const std::uint8_t fixed = bodies_.fixed[i];

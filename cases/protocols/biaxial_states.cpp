@@ -233,7 +233,9 @@ void BiaxialRun::check_state_fits(const nlohmann::json& saved, const std::string
   number("world.dt_safety", cw.dt_safety, w.dt_safety);
   number("world.skin_ratio", cw.skin_ratio, w.skin_ratio);
   number("world.max_overlap_ratio", cw.max_overlap_ratio, w.max_overlap_ratio);
-  number("world.scale_damped_inertia (0 or 1)", cw.scale_damped_inertia ? 1.0 : 0.0, w.scale_damped_inertia ? 1.0 : 0.0);
+  if (cw.scale_damped_inertia != w.scale_damped_inertia)
+    differs("world.scale_damped_inertia", cw.scale_damped_inertia ? "true" : "false",
+            w.scale_damped_inertia ? "true" : "false");
   number("world (skin)", cw.skin, w.skin);
   number("world (dt_interval)", cw.dt_interval, w.dt_interval);
   number("world (max_move_ratio)", cw.max_move_ratio, w.max_move_ratio);
