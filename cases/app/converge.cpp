@@ -76,12 +76,6 @@ T summary_value(const nlohmann::json& j, const fs::path& file, std::initializer_
   return at->get<T>();
 }
 
-std::string fmt(double v, const char* spec = "%.3g") {
-  char b[64];
-  std::snprintf(b, sizeof b, spec, v);
-  return b;
-}
-
 }  // namespace
 
 Knob parse_knob(const std::string& text) {
@@ -242,8 +236,9 @@ std::string converge_table(const std::string& key, const ConvergeResult& r) {
     const RunErrors& e = row.errors;
     std::snprintf(line, sizeof line, "%-12s %9.2f %10lld %9.3g %8.4f %9s %9s %9s %9s %5s\n", row.value.c_str(),
                   m.wall_s, static_cast<long long>(m.steps), m.dt, m.peak_stress_ratio,
-                  fmt(e.peak_stress_ratio).c_str(), fmt(e.strain_at_peak).c_str(),
-                  fmt(e.residual_stress_ratio).c_str(), fmt(e.curve_l2).c_str(), m.quasi_static ? "ok" : "no");
+                  format_number("%.3g", e.peak_stress_ratio).c_str(), format_number("%.3g", e.strain_at_peak).c_str(),
+                  format_number("%.3g", e.residual_stress_ratio).c_str(), format_number("%.3g", e.curve_l2).c_str(),
+                  m.quasi_static ? "ok" : "no");
     s += line;
   }
   return s;

@@ -23,12 +23,6 @@ namespace {
 constexpr SceneSize kFast{10, 10, 2000};
 constexpr SceneSize kFull{20, 20, 8000};
 
-std::string fmt(double v, const char* f) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
 // A table cell holds no '|' or line break.
 std::string cell(std::string s) {
   for (char& c : s)
@@ -71,21 +65,21 @@ void run_tracked(SceneOutcome& o, const SceneSize& size, const std::function<Sce
                                       {"D_visc", ledger.D_visc}})
       if (value < -tol) {
         o.negative_dissipation = true;
-        neg << (neg.tellp() > 0 ? ", " : "") << name << " = " << fmt(value, "%.3g") << " J";
+        neg << (neg.tellp() > 0 ? ", " : "") << name << " = " << format_number("%.3g", value) << " J";
       }
     std::vector<std::string> notes;
     if (o.negative_dissipation)
-      notes.push_back("energy made from nothing: " + neg.str() + " (negative dissipation against " + fmt(in, "%.3g") +
+      notes.push_back("energy made from nothing: " + neg.str() + " (negative dissipation against " + format_number("%.3g", in) +
                       " J put in), a contact law's bookkeeping or update is wrong");
     const World::DampedInertia d = w->damped_inertia();
     if (d.translational + d.rotational > 0) {
       std::ostringstream m;
       m << "ran with raised inertia (dashpots the step cannot carry, core/world_time_step.cpp):";
       if (d.rotational > 0)
-        m << " " << d.rotational << " bodies' rotational inertia up to x" << fmt(d.max_inertia_factor, "%.3g");
+        m << " " << d.rotational << " bodies' rotational inertia up to x" << format_number("%.3g", d.max_inertia_factor);
       if (d.translational > 0)
         m << (d.rotational > 0 ? "," : "") << " " << d.translational << " bodies' mass up to x"
-          << fmt(d.max_mass_factor, "%.3g");
+          << format_number("%.3g", d.max_mass_factor);
       notes.push_back(m.str());
     }
     for (const std::string& n : notes) o.diagnosis += (o.diagnosis.empty() ? "" : "; ") + n;
@@ -126,8 +120,8 @@ std::string stability_table(const std::vector<SceneOutcome>& outcomes) {
                                : o.negative_dissipation ? "ran, energy made from nothing"
                                                         : "ran, ledger not balanced";
     t << "| " << ++k << " | " << cell(o.name) << " | " << result << " | " << o.steps << " | "
-      << (o.dt_ratio > 0.0 ? fmt(o.dt_ratio, "%.3f") : "-") << " | "
-      << (o.residual >= 0.0 ? fmt(o.residual, "%.2e") : "-") << " | " << (o.diagnosis.empty() ? "-" : cell(o.diagnosis))
+      << (o.dt_ratio > 0.0 ? format_number("%.3f", o.dt_ratio) : "-") << " | "
+      << (o.residual >= 0.0 ? format_number("%.2e", o.residual) : "-") << " | " << (o.diagnosis.empty() ? "-" : cell(o.diagnosis))
       << " |\n";
   }
   return t.str();

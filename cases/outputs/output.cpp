@@ -19,6 +19,12 @@ std::string format_double(double v) {
   return buf;
 }
 
+std::string format_number(const char* spec, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, spec, v);
+  return buf;
+}
+
 SeriesWriter::SeriesWriter(const fs::path& path, std::vector<std::string> columns)
     : path_(path), columns_(std::move(columns)) {
   fs::create_directories(path_.parent_path().empty() ? fs::path(".") : path_.parent_path());

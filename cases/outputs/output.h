@@ -51,4 +51,8 @@ nlohmann::json read_json(const std::filesystem::path& path);
 // fields keep full precision.
 std::string format_double(double v);
 
+// One number in a printf format (e.g. "%.3g"), for tables and messages
+// meant for reading, not for reading back.
+std::string format_number(const char* spec, double v);
+
 }  // namespace sb::cases
