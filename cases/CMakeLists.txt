@@ -7,6 +7,7 @@ add_library(shearband_cases
   app/converge_plot.cpp
   app/converge_scenes.cpp
   app/csl.cpp
+  app/report.cpp
   app/run.cpp
   app/stability.cpp
   app/stability_scenes.cpp
@@ -30,6 +31,7 @@ add_library(shearband_cases
   outputs/biaxial_outputs.cpp
   outputs/biaxial_series.cpp
   outputs/output.cpp
+  outputs/outputs_bands.cpp
   outputs/outputs_csv.cpp
   outputs/outputs_fields.cpp
   outputs/outputs_figures.cpp

@@ -19,12 +19,15 @@
 #include "cases/outputs/biaxial_outputs.h"
 
 #include "analysis/contact_stats.h"
+#include "analysis/effective_strain.h"
 #include "analysis/fabric.h"
 #include "cases/input/outputs_spec.h"
 #include "cases/outputs/output.h"
+#include "cases/outputs/outputs_bands.h"
 #include "cases/outputs/outputs_fields.h"
 #include "cases/outputs/outputs_figures.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -51,6 +54,8 @@ struct BiaxialOutputs::Impl {
   std::vector<std::uint8_t> is_grain;  // per body
   std::unique_ptr<bool[]> include;     // per body, for coordination()
   double friction = 0.0;
+  double grain_diameter = 0.0;       // m, median over the grains at the reference state
+  std::vector<sb::Circle> regions;   // imperfections
   Snapshot ref;
   std::vector<Vec2> shape_offset;
   std::vector<BodyPair> neighbours;
@@ -65,6 +70,8 @@ struct BiaxialOutputs::Impl {
   nlohmann::json state_numbers = nlohmann::json::object();
 
   ~Impl() { detach(); }
+  // The localisation index is recorded where the effective strain is written.
+  bool localises() const { return spec->writes_states() && spec->has_field("effective_strain"); }
   void detach() {
     if (world) world->set_dissipation_observer(nullptr);
     world = nullptr;
@@ -79,6 +86,8 @@ struct BiaxialOutputs::Impl {
     c.shape_offset = shape_offset;
     c.neighbours = neighbours;
     c.friction = friction;
+    c.grain_diameter = grain_diameter;
+    c.regions = regions;
     return c;
   }
 
@@ -99,7 +108,8 @@ struct BiaxialOutputs::Impl {
     j["step"] = s.step;
     j["q"] = s.q;
     state_numbers[tag] = j;
-    states.push_back({tag, s.snap.axial_strain, s.step, s.q, s.polar && s.polar->total() > 0.0});
+    states.push_back({tag, s.snap.axial_strain, s.step, s.q, s.polar && s.polar->total() > 0.0,
+                      j.contains("bands") ? j["bands"] : nlohmann::json()});
   }
 };
 
@@ -112,11 +122,13 @@ BiaxialOutputs::BiaxialOutputs(std::shared_ptr<const OutputsSpec> spec, fs::path
 
 BiaxialOutputs::~BiaxialOutputs() = default;
 
-void BiaxialOutputs::begin(World& world, const std::vector<Index>& grains, double friction) {
+void BiaxialOutputs::begin(World& world, const std::vector<Index>& grains, double friction,
+                           std::vector<sb::Circle> regions) {
   Impl& m = *impl_;
   const OutputsSpec& spec = *m.spec;
   m.grains = grains;
   m.friction = friction;
+  m.regions = std::move(regions);
   const auto nb = static_cast<std::size_t>(world.bodies().size());
   m.is_grain.assign(nb, 0);
   for (Index b : grains) m.is_grain[static_cast<std::size_t>(b)] = 1;
@@ -125,6 +137,15 @@ void BiaxialOutputs::begin(World& world, const std::vector<Index>& grains, doubl
   if (!spec.writes_states()) return;
   m.ref = make_snapshot(world, 0.0);
   m.shape_offset = world.shapes().offset;
+  {
+    std::vector<double> d;
+    d.reserve(grains.size());
+    for (Index b : grains) d.push_back(2.0 * body_radius(m.ref, b));
+    if (!d.empty()) {
+      std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+      m.grain_diameter = d[d.size() / 2];
+    }
+  }
   // Strain-field neighbours at the reference state, grains only (003
   // appendix: in contact at t1; or within a radius).
   if (spec.neighbour_radius > 0.0) {
@@ -182,6 +203,7 @@ std::vector<std::string> BiaxialOutputs::columns() const {
   if (impl_->spec->statistics)
     c.insert(c.end(),
              {"z_mech", "sliding_fraction", "mobilisation_mean", "n_rolling", "n_sliding", "rolling_sliding_ratio"});
+  if (impl_->localises()) c.push_back("localisation_index");
   return c;
 }
 
@@ -219,6 +241,15 @@ std::vector<double> BiaxialOutputs::record(const World& world, double axial_stra
                          ns > 0.0 ? nr / ns : 0.0});
       m.prev = std::move(snap);
     }
+  }
+  if (m.localises()) {
+    // The share of the effective strain since the start of shearing carried
+    // by the top 10% of grains (outputs_bands.h); 0 before any grain strains.
+    const auto g = effective_strain(m.ref.pos, world.bodies().pos, m.neighbours);
+    std::vector<double> gv;
+    gv.reserve(m.grains.size());
+    for (Index b : m.grains) gv.push_back(g[static_cast<std::size_t>(b)]);
+    v.push_back(or_zero(localisation_index(gv, kLocalisationFraction)));
   }
   m.last_q = q;
   if (!spec.writes_states()) return v;
@@ -277,6 +308,13 @@ void BiaxialOutputs::finish(const World& world, double axial_strain, nlohmann::j
     }
   }
   o["version"] = code_version();
+  if (m.localises()) {
+    const nlohmann::json& pk = summary.contains("peak") ? summary["peak"] : nlohmann::json::object();
+    const nlohmann::json b = band_summary(m.out, m.state_numbers, pk.value("stress_ratio", std::nan("")),
+                                          pk.value("axial_strain_at_peak_stress_ratio", std::nan("")),
+                                          m.grain_diameter);
+    if (!b.is_null()) summary["shear_band"] = b;
+  }
   summary["outputs"] = o;
 }
 

@@ -19,6 +19,7 @@
 
 #include "cases/input/case_common.h"
 #include "cases/input/case_reader.h"
+#include "analysis/shear_band.h"
 #include "core/world.h"
 
 #include <nlohmann/json.hpp>
@@ -41,8 +42,10 @@ class BiaxialOutputs {
 
   // Start of shearing: the reference state (positions, angles, contacts
   // recorded at this step). grains: the specimen's bodies (membrane discs
-  // and walls are not grains); friction: the grain-grain sliding friction.
-  void begin(World& world, const std::vector<Index>& grains, double friction);
+  // and walls are not grains); friction: the grain-grain sliding friction;
+  // regions: the specimen's imperfections (bands are checked against them).
+  void begin(World& world, const std::vector<Index>& grains, double friction,
+             std::vector<sb::Circle> regions = {});
   // Extra columns of series.csv, after the fixed ones.
   std::vector<std::string> columns() const;
   // At every record (contacts recorded at this step): the values of

@@ -6,6 +6,7 @@
 #include "analysis/fabric.h"
 #include "analysis/local_strain.h"
 #include "analysis/rotation.h"
+#include "cases/outputs/outputs_bands.h"
 #include "cases/outputs/outputs_csv.h"
 
 #include <cmath>
@@ -20,17 +21,6 @@ namespace {
 // 0 for an undefined (NaN) summary number, so json and csv stay numeric.
 double or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
 
-// Body radius for the field files: the disc radius, or for a clump the
-// radius of the disc with the pebbles' summed area (an upper bound: pebbles overlap).
-double body_radius(const Snapshot& s, Index b) {
-  const double r = s.radius[static_cast<std::size_t>(b)];
-  if (std::isfinite(r)) return r;
-  double a = 0.0;
-  for (std::size_t k = 0; k < s.shape_body.size(); ++k)
-    if (s.shape_body[k] == b) a += s.shape_radius[k] * s.shape_radius[k];
-  return std::sqrt(a);
-}
-
 CsvTable particle_table(const FieldContext& c, const Snapshot& s, std::span<const double> value,
                         std::span<const std::uint8_t> valid) {
   CsvTable t{{"id", "x", "y", "r", "value", "valid"}, {}};
@@ -44,6 +34,20 @@ CsvTable particle_table(const FieldContext& c, const Snapshot& s, std::span<cons
   return t;
 }
 
+// The bands of a per-body field over the grains (outputs_bands.h).
+nlohmann::json grain_bands(const FieldContext& c, const Snapshot& s, std::span<const double> value) {
+  if (!(c.grain_diameter > 0.0)) return nlohmann::json{{"error", "no grain diameter"}};
+  std::vector<Vec2> centres;
+  std::vector<double> v;
+  centres.reserve(c.grains.size());
+  v.reserve(c.grains.size());
+  for (const Index b : c.grains) {
+    centres.push_back(s.pos[static_cast<std::size_t>(b)]);
+    v.push_back(value[static_cast<std::size_t>(b)]);
+  }
+  return bands_json(centres, v, c.grain_diameter, c.regions);
+}
+
 nlohmann::json anisotropy_json(const Anisotropy& a) {
   return {{"contacts", a.contacts},       {"a_c", or_zero(a.a_c)},         {"theta_c", or_zero(a.theta_c)},
           {"a_n", or_zero(a.a_n)},        {"theta_n", or_zero(a.theta_n)}, {"a_t", or_zero(a.a_t)},
@@ -51,6 +55,15 @@ nlohmann::json anisotropy_json(const Anisotropy& a) {
 }
 
 }  // namespace
+
+double body_radius(const Snapshot& s, Index b) {
+  const double r = s.radius[static_cast<std::size_t>(b)];
+  if (std::isfinite(r)) return r;
+  double a = 0.0;
+  for (std::size_t k = 0; k < s.shape_body.size(); ++k)
+    if (s.shape_body[k] == b) a += s.shape_radius[k] * s.shape_radius[k];
+  return std::sqrt(a);
+}
 
 std::vector<ContactRecord> grain_contacts(std::span<const ContactRecord> contacts, std::span<const Index> shape_body,
                                           std::span<const std::uint8_t> is_grain) {
@@ -111,11 +124,13 @@ nlohmann::json write_state(const fs::path& out, const std::string& tag, const Fi
   files.push_back("fields/walls_" + tag + ".csv");
 
   const std::size_t nb = s.pos.size();
+  nlohmann::json bands = nlohmann::json::object();  // per field (outputs_bands.h)
   if (spec.has_field("effective_strain")) {
     // 003 appendix: pairs in contact (or within the radius) at the reference state.
     const auto g = effective_strain(ref.pos, s.pos, c.neighbours);
     const std::vector<std::uint8_t> valid(nb, 1);
     put("effective_strain", particle_table(c, s, g, valid));
+    bands["effective_strain"] = grain_bands(c, s, g);
   }
   if (spec.has_field("shear_strain") || spec.has_field("volumetric_strain") || spec.has_field("d2min")) {
     const auto ls = local_strain(ref.pos, s.pos, c.neighbours);
@@ -135,9 +150,13 @@ nlohmann::json write_state(const fs::path& out, const std::string& tag, const Fi
     const auto rot = accumulated_rotation(ref.angle, s.angle);  // rad, CCW+
     const std::vector<std::uint8_t> valid(nb, 1);
     put("rotation", particle_table(c, s, rot, valid));
+    std::vector<double> magnitude(rot.size());  // a band of rotation holds both signs (shear_band.h)
+    for (std::size_t k = 0; k < rot.size(); ++k) magnitude[k] = std::abs(rot[k]);
+    bands["rotation"] = grain_bands(c, s, magnitude);
   }
 
   nlohmann::json j;
+  if (!bands.empty()) j["bands"] = bands;
   if (st.map) {
     const DissipationMap& m = *st.map;
     CsvTable t{{"ix", "iy", "x", "y", "value"}, {}};

@@ -23,6 +23,7 @@
 #pragma once
 
 #include "analysis/dissipation_map.h"
+#include "analysis/shear_band.h"
 #include "analysis/polar_histogram.h"
 #include "analysis/snapshot.h"
 #include "cases/input/outputs_spec.h"
@@ -58,11 +59,18 @@ struct FieldContext {
   std::span<const Vec2> shape_offset;          // m, body frame, per shape
   std::span<const BodyPair> neighbours;        // grain pairs at the reference state
   double friction = 0.0;                       // grain-grain mu (mobilisation)
+  double grain_diameter = 0.0;                 // m, median grain diameter at the reference state (bands)
+  std::span<const sb::Circle> regions;         // the specimen's imperfections (bands pass through them?)
 };
 
 // The grain-grain contacts among `contacts` (walls and membrane discs left out).
 std::vector<ContactRecord> grain_contacts(std::span<const ContactRecord> contacts, std::span<const Index> shape_body,
                                           std::span<const std::uint8_t> is_grain);
+
+// m, the body's radius in the field files: the disc radius, or for a clump
+// the radius of the disc with the pebbles' summed area (an upper bound:
+// pebbles overlap).
+double body_radius(const Snapshot& s, Index b);
 
 // Active wall segments of a world.
 std::vector<std::array<double, 4>> active_walls(const World& world);

@@ -102,6 +102,7 @@ nlohmann::json figure_manifest(const OutputsSpec& spec, const CaseInfo& info, co
       e["range"] = range_of(f);
       e["inputs"] = geometry;
       e["inputs"]["values"] = "fields/" + f + "_" + t + ".csv";
+      if (s.bands.is_object() && s.bands.contains(f) && s.bands[f].is_array()) e["bands"] = s.bands[f];
       figs.push_back(e);
     }
     if (spec.has_figure("dissipation") && !grid.is_null()) {
@@ -136,6 +137,43 @@ nlohmann::json figure_manifest(const OutputsSpec& spec, const CaseInfo& info, co
       e["inputs"] = geometry;
       e["inputs"]["start"] = "fields/shapes_start.csv";
       figs.push_back(e);
+    }
+  }
+  // Strips (003 Figs. 5-6, 8-11, 14-15): each particle field at the
+  // requested strains side by side, one colour scale, the bands found at
+  // the last of them drawn on it.
+  std::vector<const StateInfo*> strip;
+  for (const StateInfo& s : states)
+    if (s.tag != "peak" && s.tag != "end") strip.push_back(&s);
+  if (strip.size() >= 2) {
+    const nlohmann::json panel = {{"panel_width", std::max(160, spec.width / 2)},
+                                  {"panel_height", std::max(240, spec.height / 2)},
+                                  {"supersample", spec.supersample}};
+    for (const auto& f : particle_field_names()) {
+      if (!spec.has_figure(f)) continue;
+      nlohmann::json panels = nlohmann::json::array();
+      for (const StateInfo* s : strip) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "axial strain %.1f%%", 100.0 * s->axial_strain);
+        nlohmann::json p = {{"title", buf},
+                            {"state", s->tag},
+                            {"inputs",
+                             {{"shapes", "fields/shapes_" + s->tag + ".csv"},
+                              {"walls", "fields/walls_" + s->tag + ".csv"},
+                              {"values", "fields/" + f + "_" + s->tag + ".csv"}}}};
+        if (s == strip.back() && s->bands.is_object() && s->bands.contains(f) && s->bands[f].is_array())
+          p["bands"] = s->bands[f];
+        panels.push_back(p);
+      }
+      figs.push_back({{"file", "figures/" + f + "_strip.png"},
+                      {"kind", "particle_strip"},
+                      {"field", f},
+                      {"state", "strip"},
+                      {"title", info.name + ": " + looks().at(f).label},
+                      {"options", panel},
+                      {"range", range_of(f)},
+                      {"panels", panels},
+                      {"metadata", meta(f, "strip", "strip")}});
     }
   }
   if (spec.has_figure("curves"))
@@ -270,11 +308,11 @@ std::vector<ContactRecord> load_contacts(const CsvTable& t) {
   return out;
 }
 
-sr::Plot draw_particle_field(const fs::path& out, const nlohmann::json& e) {
-  const Geometry g = load_geometry(out, e.at("inputs"));
-  const std::string field = e.at("field").get<std::string>();
-  const FieldLook& look = looks().at(field);
-  const CsvTable t = read_csv(out / e.at("inputs").at("values").get<std::string>());
+// A particle field's value per shape of the geometry (NaN: no value),
+// signed as plotted.
+std::vector<double> load_values(const fs::path& out, const Geometry& g, const std::string& field,
+                                const nlohmann::json& inputs) {
+  const CsvTable t = read_csv(out / inputs.at("values").get<std::string>());
   std::map<Index, double> by_body;
   const std::size_t ci = t.col("id"), cv = t.col("value"), cok = t.col("valid");
   const double sign = field == "rotation" ? -1.0 : 1.0;  // CCW+ file -> clockwise-positive plot
@@ -285,6 +323,39 @@ sr::Plot draw_particle_field(const fs::path& out, const nlohmann::json& e) {
     const auto it = by_body.find(g.body[k]);
     if (it != by_body.end()) value[k] = it->second;
   }
+  return value;
+}
+
+// The bands of a figure entry (outputs_bands.h) as lines: centre line and
+// edges at half the FWHM, labelled with the angle to the minor principal
+// direction and the width in grain diameters.
+std::vector<sr::BandLine> band_lines(const nlohmann::json& e) {
+  std::vector<sr::BandLine> lines;
+  if (!e.contains("bands")) return lines;
+  int k = 0;
+  for (const auto& b : e.at("bands")) {
+    sr::BandLine l;
+    l.x = b.at("point").at(0).get<double>();
+    l.y = b.at("point").at(1).get<double>();
+    l.dx = b.at("direction").at(0).get<double>();
+    l.dy = b.at("direction").at(1).get<double>();
+    l.half_width = 0.5 * b.at("width_m").get<double>();
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "band %d: %.1f\u00b0, %.1f d", ++k, b.at("inclination_deg").get<double>(),
+                  b.at("width_diameters").get<double>());
+    l.label = buf;
+    lines.push_back(l);
+  }
+  return lines;
+}
+
+const char* kNoNeighbours = "no value (no neighbours at the start of shearing)";
+
+sr::Plot draw_particle_field(const fs::path& out, const nlohmann::json& e) {
+  const Geometry g = load_geometry(out, e.at("inputs"));
+  const std::string field = e.at("field").get<std::string>();
+  const FieldLook& look = looks().at(field);
+  const std::vector<double> value = load_values(out, g, field, e.at("inputs"));
   sr::ParticleFieldPlot p;
   p.discs = g.discs();
   p.value = value;
@@ -296,7 +367,41 @@ sr::Plot draw_particle_field(const fs::path& out, const nlohmann::json& e) {
   p.range = range_of(e);
   p.sign_note = look.sign_note;
   p.view = g.view;
+  p.no_value_label = kNoNeighbours;
+  p.bands = band_lines(e);
   return sr::plot_particle_field(p, options_of(e));
+}
+
+sr::StripPlot draw_particle_strip(const fs::path& out, const nlohmann::json& e) {
+  const std::string field = e.at("field").get<std::string>();
+  const FieldLook& look = looks().at(field);
+  std::vector<Geometry> geometry;
+  std::vector<std::vector<double>> values;
+  for (const auto& pe : e.at("panels")) {
+    geometry.push_back(load_geometry(out, pe.at("inputs")));
+    values.push_back(load_values(out, geometry.back(), field, pe.at("inputs")));
+  }
+  sr::FieldStripPlot p;
+  std::size_t k = 0;
+  for (const auto& pe : e.at("panels")) {
+    const Geometry& g = geometry[k];
+    p.panels.push_back({pe.at("title").get<std::string>(), g.discs(), values[k], g.boundary, g.walls, band_lines(pe),
+                        std::nullopt});
+    ++k;
+  }
+  p.field = look.label;
+  p.units = look.units;
+  p.colormap = look.diverging ? sr::ColormapKind::diverging : sr::ColormapKind::sequential;
+  p.range = range_of(e);
+  p.sign_note = look.sign_note;
+  p.no_value_label = kNoNeighbours;
+  sr::StripOptions o;
+  const auto& opt = e.at("options");
+  o.panel_width = opt.at("panel_width").get<int>();
+  o.panel_height = opt.at("panel_height").get<int>();
+  o.supersample = opt.at("supersample").get<int>();
+  o.title = e.at("title").get<std::string>();
+  return sr::plot_field_strip(p, o);
 }
 
 sr::Plot draw_pixel_map(const fs::path& out, const nlohmann::json& e) {
@@ -463,7 +568,9 @@ std::vector<std::string> draw_figures(const fs::path& out, const nlohmann::json&
   for (const auto& e : manifest.at("figures")) {
     const std::string kind = e.at("kind").get<std::string>();
     sr::Plot plot;
-    if (kind == "particle_field")
+    if (kind == "particle_strip")
+      plot.image = draw_particle_strip(out, e).image;
+    else if (kind == "particle_field")
       plot = draw_particle_field(out, e);
     else if (kind == "pixel_map")
       plot = draw_pixel_map(out, e);

@@ -42,6 +42,7 @@ struct StateInfo {
   std::int64_t step = 0;
   double q = 0.0;             // Pa
   bool dissipated = false;    // polar accumulator non-zero (a rose can be drawn)
+  nlohmann::json bands;       // per field, the bands found (outputs_bands.h); null: none measured
 };
 
 // The manifest of the figures the spec asks for. grid: the dissipation

@@ -153,7 +153,21 @@ void BiaxialRun::begin_shear(Shearing& sh) {
 
   double friction = 0.0;
   std::visit([&friction](const auto& t) { friction = t.at(kGrain, kGrain).tangential.mu; }, c_.law);
-  sh.outputs.begin(world_, specimen_.grains, friction);
+  // The imperfections as circles (a polygon: the circle about its vertices'
+  // mean through its farthest vertex), for "does the band pass through them".
+  std::vector<sb::Circle> regions;
+  for (const Region& r : c_.hex.regions) {
+    if (r.shape == Region::Shape::circle) {
+      regions.push_back({r.circle.centre, r.circle.radius});
+      continue;
+    }
+    Vec2 c(0.0, 0.0);
+    for (const Vec2& v : r.polygon) c += v / static_cast<double>(r.polygon.size());
+    double rad = 0.0;
+    for (const Vec2& v : r.polygon) rad = std::max(rad, (v - c).norm());
+    regions.push_back({c, rad});
+  }
+  sh.outputs.begin(world_, specimen_.grains, friction, std::move(regions));
   std::vector<std::string> columns = series_header(c_.energy);
   const auto extra = sh.outputs.columns();
   columns.insert(columns.end(), extra.begin(), extra.end());
