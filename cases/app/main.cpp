@@ -9,11 +9,13 @@
 //   shearband converge <case.toml> --knob key=v1,v2,... --out <dir> [--set ...] [--reference v]
 //   shearband converge --scene two_disc_impact|rolling_disc
 //   shearband stability [--fast] [--out table.md]
+//   shearband report <run-dir> ... --out <dir> [--title t]
 #include "cases/app/bench.h"
 #include "cases/app/compare_plot.h"
 #include "cases/app/converge.h"
 #include "cases/app/converge_scenes.h"
 #include "cases/app/csl.h"
+#include "cases/app/report.h"
 #include "cases/app/run.h"
 #include "cases/app/stability.h"
 #include "cases/input/case_reader.h"
@@ -118,6 +120,15 @@ int main(int argc, char** argv) {
   stability->add_flag("--fast", stability_opts.fast, "the small sizes the tests run");
   stability->add_option("--out,-o", stability_opts.out, "also write the table to this Markdown file");
 
+  sb::cases::ReportOptions report_opts;
+  auto* report = app.add_subcommand("report", "what finished runs reproduce of their papers: report.md with tables "
+                                              "(paper, ours, difference, orderings, variants) and figures");
+  report->add_option("runs", report_opts.runs, "output directories of finished runs")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  report->add_option("--out,-o", report_opts.out, "directory for report.md and the sets' figures")->required();
+  report->add_option("--title", report_opts.title, "the report's title");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -149,6 +160,8 @@ int main(int argc, char** argv) {
     } else if (*plot) {
       sb::cases::draw_compare_plot(plot_opts);
       std::printf("%s\n", plot_opts.out.c_str());
+    } else if (*report) {
+      std::printf("%s\n", sb::cases::write_report(report_opts).c_str());
     } else if (*converge) {
       if (!conv_scene.empty()) {
         if (!conv_opts.case_file.empty() || !conv_knob.empty())

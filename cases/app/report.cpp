@@ -1,0 +1,333 @@
+#include "cases/app/report.h"
+
+#include "cases/app/compare_plot.h"
+#include "cases/input/case_reader.h"
+#include "cases/outputs/output.h"
+#include "cases/outputs/outputs_csv.h"
+#include "cases/outputs/outputs_figures.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+namespace sb::cases {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct RunData {
+  fs::path dir;
+  std::string label;  // the folder's name
+  std::string name;   // case name
+  std::string set;    // prefix before the first "_"
+  json summary;
+  json reference;      // [case.reference], or an empty object
+  double min_ev = kNaN;  // -, smallest volumetric strain of the series (largest dilation: most negative)
+};
+
+double number_at(const json& j, std::initializer_list<const char*> path) {
+  const json* p = &j;
+  for (const char* k : path) {
+    if (!p->is_object() || !p->contains(k)) return kNaN;
+    p = &(*p)[k];
+  }
+  return p->is_number() ? p->get<double>() : kNaN;
+}
+
+// The run's first band at the state the summary chose, or null.
+const json* first_band(const RunData& r) {
+  const json& s = r.summary;
+  if (!s.contains("shear_band") || !s["shear_band"].contains("bands")) return nullptr;
+  const json& b = s["shear_band"]["bands"];
+  return b.is_array() && !b.empty() ? &b[0] : nullptr;
+}
+
+double onset_of(const RunData& r) { return number_at(r.summary, {"shear_band", "onset", "axial_strain"}); }
+
+// A compared quantity: the [case.reference] key, how ours is read, units.
+struct Quantity {
+  const char* key;
+  const char* label;
+  double scale;       // shown value = value * scale
+  const char* units;  // of the shown value
+  double (*ours)(const RunData&);
+};
+
+const std::vector<Quantity>& quantities() {
+  static const std::vector<Quantity> q = {
+      {"peak_q", "peak q", 1e-6, "MPa", [](const RunData& r) { return number_at(r.summary, {"peak", "q"}); }},
+      {"axial_strain_at_peak_q", "axial strain at peak q", 100.0, "%",
+       [](const RunData& r) { return number_at(r.summary, {"peak", "axial_strain_at_peak_q"}); }},
+      {"peak_stress_ratio", "peak t/s", 1.0, "",
+       [](const RunData& r) { return number_at(r.summary, {"peak", "stress_ratio"}); }},
+      {"residual_q", "residual q", 1e-6, "MPa",
+       [](const RunData& r) { return number_at(r.summary, {"residual", "q"}); }},
+      {"residual_stress_ratio", "residual t/s", 1.0, "",
+       [](const RunData& r) { return number_at(r.summary, {"residual", "stress_ratio"}); }},
+      {"band_angle_deg", "band angle to the minor principal direction", 1.0, "\u00b0",
+       [](const RunData& r) {
+         const json* b = first_band(r);
+         return b ? b->at("angle_deg").get<double>() : kNaN;
+       }},
+      {"band_width_diameters", "band width", 1.0, "d",
+       [](const RunData& r) {
+         const json* b = first_band(r);
+         return b ? b->at("width_diameters").get<double>() : kNaN;
+       }},
+  };
+  return q;
+}
+
+// An ordering a case file can state: this case's value above the others'.
+struct Ordering {
+  const char* key;
+  const char* statement;  // "%s is stronger than %s"
+  double (*value)(const RunData&);
+  bool larger_first;  // true: this case's value is the larger
+};
+
+const std::vector<Ordering>& orderings() {
+  static const std::vector<Ordering> o = {
+      {"peak_q_above", "%s peaks higher (q) than %s", [](const RunData& r) { return number_at(r.summary, {"peak", "q"}); },
+       true},
+      {"peak_stress_ratio_above", "%s reaches a higher peak t/s than %s",
+       [](const RunData& r) { return number_at(r.summary, {"peak", "stress_ratio"}); }, true},
+      {"axial_strain_at_peak_above", "%s peaks at a larger axial strain than %s",
+       [](const RunData& r) { return number_at(r.summary, {"peak", "axial_strain_at_peak_q"}); }, true},
+      {"dilates_more_than", "%s dilates more than %s", [](const RunData& r) { return -r.min_ev; }, true},
+      {"band_onset_before", "%s localises earlier than %s", onset_of, false},
+  };
+  return o;
+}
+
+std::string fmt(double v, int digits = 3) {
+  if (!std::isfinite(v)) return "\u2013";
+  return format_number(digits == 3 ? "%.3g" : "%.4g", v);
+}
+
+std::string pct_diff(double ours, double paper) {
+  if (!std::isfinite(ours) || !std::isfinite(paper) || paper == 0.0) return "\u2013";
+  char b[32];
+  std::snprintf(b, sizeof b, "%+.0f%%", 100.0 * (ours - paper) / std::abs(paper));
+  return b;
+}
+
+// Every leaf of a json object as "a.b.c" -> its text.
+void flatten(const json& j, const std::string& prefix, std::map<std::string, std::string>& out) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) flatten(*it, prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+    return;
+  }
+  out[prefix] = j.is_string() ? j.get<std::string>() : j.dump();
+}
+
+RunData load_run(const fs::path& dir) {
+  RunData r;
+  r.dir = dir;
+  r.label = fs::path(dir).lexically_normal().filename().string();
+  if (r.label.empty()) r.label = fs::path(dir).lexically_normal().parent_path().filename().string();
+  const fs::path s = dir / "summary.json";
+  if (!fs::exists(s)) throw CaseError("report: " + s.string() + ": not found (is " + dir.string() + " a finished run?)");
+  r.summary = read_json(s);
+  if (!r.summary.contains("peak") || !r.summary.contains("case"))
+    throw CaseError("report: " + s.string() + ": not a biaxial run's summary (no \"peak\" or \"case\")");
+  r.name = r.summary["case"]["case"].value("name", r.label);
+  r.set = r.name.substr(0, r.name.find('_'));
+  r.reference = r.summary["case"]["case"].value("reference", json::object());
+  const fs::path series = dir / "series.csv";
+  if (fs::exists(series)) {
+    const CsvTable t = read_csv(series);
+    if (t.has("volumetric_strain")) {
+      const auto ev = t.column("volumetric_strain");
+      if (!ev.empty()) r.min_ev = *std::min_element(ev.begin(), ev.end());
+    }
+  }
+  return r;
+}
+
+std::string link(const fs::path& from_dir, const fs::path& file) {
+  return fs::relative(fs::absolute(file), fs::absolute(from_dir)).generic_string();
+}
+
+void runs_table(std::ostream& md, const std::vector<const RunData*>& runs) {
+  md << "| run | case | I | wall (s) | peak q (MPa) | at axial strain (%) | peak t/s | residual t/s | band: angle (\u00b0), "
+        "width (d) | onset (%) | quasi-static |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const RunData* r : runs) {
+    const json& s = r->summary;
+    const json* b = first_band(*r);
+    std::string band = "none found";
+    if (!s.contains("shear_band")) band = "not measured";
+    if (b) band = fmt(b->at("angle_deg").get<double>()) + ", " + fmt(b->at("width_diameters").get<double>());
+    const json& qs = s.contains("quasi_static") ? s["quasi_static"] : json();
+    std::string quasi = "\u2013";
+    if (qs.is_object() && qs.contains("ok")) quasi = qs["ok"].get<bool>() ? "yes" : "no";
+    md << "| " << r->label << " | " << r->name << " | " << fmt(number_at(s, {"case", "shear", "inertial_number"}))
+       << " | " << fmt(number_at(s, {"wall_s"}), 4) << " | " << fmt(1e-6 * number_at(s, {"peak", "q"}))
+       << " | " << fmt(100.0 * number_at(s, {"peak", "axial_strain_at_peak_q"})) << " | "
+       << fmt(number_at(s, {"peak", "stress_ratio"})) << " | " << fmt(number_at(s, {"residual", "stress_ratio"}))
+       << " | " << band << " | " << fmt(100.0 * onset_of(*r)) << " | " << quasi << " |\n";
+  }
+}
+
+}  // namespace
+
+std::string write_report(const ReportOptions& o) {
+  if (o.runs.empty()) throw CaseError("report: give at least one run directory");
+  if (o.out.empty()) throw CaseError("report: --out <dir> is required");
+  std::vector<RunData> runs;
+  for (const auto& d : o.runs) runs.push_back(load_run(d));
+  const fs::path out(o.out);
+  fs::create_directories(out);
+
+  std::map<std::string, std::vector<const RunData*>> sets;
+  for (const RunData& r : runs) sets[r.set].push_back(&r);
+  std::map<std::string, std::vector<const RunData*>> by_name;
+  for (const RunData& r : runs) by_name[r.name].push_back(&r);
+
+  std::ostringstream md;
+  md << "# " << o.title << "\n\n";
+  md << "Written by `" << code_version() << " report` from " << runs.size()
+     << " finished runs. Numbers are the runs' own `summary.json`; the papers' values are those the case files "
+        "give in `[case.reference]`, with their figure or table. A difference is ours minus the paper's, relative "
+        "to the paper's. Band angles are measured from the minor principal stress direction (horizontal), folded "
+        "into [0\u00b0, 90\u00b0]; widths are full widths at half maximum of the effective strain across the band, "
+        "in median grain diameters; the onset is the axial strain at which the top 10% of grains first carry 30% "
+        "of the effective strain.\n\n";
+
+  for (const auto& [set, members] : sets) {
+    md << "## " << set << "\n\n### Runs\n\n";
+    runs_table(md, members);
+
+    // Against the paper.
+    std::ostringstream paper;
+    for (const RunData* r : members)
+      for (const Quantity& q : quantities()) {
+        if (!r->reference.contains(q.key) || !r->reference[q.key].is_number()) continue;
+        const double ref = r->reference[q.key].get<double>(), ours = q.ours(*r);
+        paper << "| " << r->label << " | " << q.label << " | " << fmt(ref * q.scale) << " " << q.units << " ("
+              << r->reference.value("source", "case file") << ") | " << fmt(ours * q.scale) << " " << q.units << " | "
+              << pct_diff(ours, ref) << " |\n";
+      }
+    if (!paper.str().empty())
+      md << "\n### Against the paper\n\n| run | quantity | paper | ours | difference |\n|---|---|---|---|---|\n"
+         << paper.str();
+
+    // Orderings.
+    std::ostringstream ord;
+    int reproduced = 0, stated = 0;
+    for (const RunData* r : members)
+      for (const Ordering& k : orderings()) {
+        if (!r->reference.contains(k.key) || !r->reference[k.key].is_array()) continue;
+        for (const auto& other : r->reference[k.key]) {
+          const std::string name = other.get<std::string>();
+          char text[512];
+          std::snprintf(text, sizeof text, k.statement, r->name.c_str(), name.c_str());
+          const auto it = by_name.find(name);
+          if (it == by_name.end()) {
+            ord << "| " << text << " | not run | \u2013 |\n";
+            continue;
+          }
+          const RunData* b = it->second.front();  // the first run of that case given
+          const double va = k.value(*r), vb = k.value(*b);
+          std::string verdict = "\u2013";
+          if (std::isfinite(va) && std::isfinite(vb)) {
+            const bool ok = k.larger_first ? va > vb : va < vb;
+            verdict = ok ? "yes" : "**no**";
+            ++stated;
+            reproduced += ok ? 1 : 0;
+          } else if (std::isfinite(vb) && k.larger_first == false && !std::isfinite(va)) {
+            verdict = "**no** (no onset)";
+            ++stated;
+          }
+          ord << "| " << text << " | " << fmt(va) << " against " << fmt(vb) << " | " << verdict << " |\n";
+        }
+      }
+    if (!ord.str().empty())
+      md << "\n### Orderings the paper states\n\n" << reproduced << " of " << stated
+         << " reproduced.\n\n| statement | ours | reproduced |\n|---|---|---|\n" << ord.str();
+
+    // Variants: one case run with different settings.
+    std::ostringstream var;
+    for (const auto& [name, group] : by_name) {
+      if (group.size() < 2 || group.front()->set != set) continue;
+      std::vector<std::map<std::string, std::string>> flat(group.size());
+      for (std::size_t i = 0; i < group.size(); ++i) flatten(group[i]->summary["case"], "", flat[i]);
+      std::set<std::string> keys;
+      for (const auto& f : flat)
+        for (const auto& [k, v] : f)
+          for (const auto& g : flat)
+            if (!g.count(k) || g.at(k) != v) keys.insert(k);
+      for (std::size_t i = 0; i < group.size(); ++i) {
+        std::string setting;
+        for (const auto& k : keys) {
+          if (k == "case.reference.source" || k.rfind("fields.", 0) == 0 || k.rfind("figures.", 0) == 0) continue;
+          setting += (setting.empty() ? "" : ", ") + k + " = " + (flat[i].count(k) ? flat[i].at(k) : "(default)");
+        }
+        const RunData& r = *group[i];
+        const json* b = first_band(r);
+        var << "| " << name << " | " << r.label << " | " << (setting.empty() ? "as shipped" : setting) << " | "
+            << fmt(1e-6 * number_at(r.summary, {"peak", "q"})) << " | "
+            << fmt(100.0 * number_at(r.summary, {"peak", "axial_strain_at_peak_q"})) << " | "
+            << (b ? fmt(b->at("angle_deg").get<double>()) + ", " + fmt(b->at("width_diameters").get<double>())
+                  : std::string("none found"))
+            << " | " << fmt(number_at(r.summary, {"wall_s"}), 4) << " |\n";
+      }
+    }
+    if (!var.str().empty())
+      md << "\n### Variants (one case, different settings)\n\n| case | run | setting | peak q (MPa) | at axial strain (%) "
+            "| band: angle (\u00b0), width (d) | wall (s) |\n|---|---|---|---|---|---|---|\n"
+         << var.str();
+
+    // Figures: the set's curves on shared axes, and each run's strips.
+    md << "\n### Figures\n\n";
+    if (have_renderer()) {
+      for (const char* col : {"q", "stress_ratio", "volumetric_strain"}) {
+        ComparePlotOptions p;
+        for (const RunData* r : members) {
+          p.runs.push_back(r->dir.string());
+          p.labels.push_back(r->label);
+        }
+        p.y = col;
+        p.out = (out / (set + "_" + col + ".png")).string();
+        p.title = set + ": " + col + " against axial strain";
+        try {
+          draw_compare_plot(p);
+          md << "![" << set << " " << col << "](" << link(out, p.out) << ")\n\n";
+        } catch (const std::exception& e) {
+          md << "(" << col << " not drawn: " << e.what() << ")\n\n";
+        }
+      }
+    } else {
+      md << "(this build has no renderer: no set figures)\n\n";
+    }
+    for (const RunData* r : members) {
+      std::vector<std::string> figs;
+      for (const char* f : {"effective_strain_strip.png", "rotation_strip.png", "effective_strain_end.png",
+                            "rotation_end.png", "deformed_end.png"})
+        if (fs::exists(r->dir / "figures" / f)) figs.push_back(f);
+      if (figs.empty()) continue;
+      md << "- " << r->label << ":";
+      for (const auto& f : figs) md << " [" << f << "](" << link(out, r->dir / "figures" / f) << ")";
+      md << "\n";
+    }
+    md << "\n";
+  }
+  const fs::path file = out / "report.md";
+  std::ofstream(file) << md.str();
+  return file.string();
+}
+
+}  // namespace sb::cases
