@@ -96,7 +96,8 @@ struct ContactOutput {
   double fn = 0.0;  // N, normal force on B along n (compression > 0)
   double ft = 0.0;  // N, tangential force on B along t
   double m = 0.0;   // N m, rolling moment on B (CCW+)
-  double fr = 0.0;  // N, rolling friction force: the generalised force conjugate to the rolling velocity (003)
+  double fr = 0.0;  // N, rolling friction force: the generalised force conjugate to the rolling velocity (003);
+                    // 0 when the law puts it in ft (acts_tangentially)
   bool sliding = false;  // the Coulomb limit is active
 };
 
@@ -226,6 +227,9 @@ struct CoulombTangential {
 //   static double rotational_stiffness(const Params&, double fn, const ContactInput&)   N m/rad
 //   static double rotational_damping(const Params&, double fn, const ContactInput&)     N m s/rad
 //   static double tangential_stiffness(const Params&)                                   N/m (a force spring, 003)
+// and optionally
+//   static double tangential_damping(const Params&)                                     N s/m (its dashpot)
+//   static bool acts_tangentially(const Params&)   fr is added to ft at the contact point (003 Eq. 1 as written)
 struct RollingResult {
   double m = 0.0;             // N m, rolling moment on B (CCW+), -m on A
   double fr = 0.0;            // N, rolling friction force, conjugate to v_r (003; see rolling_laws.h)
@@ -305,7 +309,18 @@ struct ContactLaw {
     if constexpr (Rolling::kActive) {
       const auto r = Rolling::eval(p.rolling, h.rolling, n.fn, in);
       out.m = r.m;
-      out.fr = r.fr;
+      // A rolling part may put its force at the contact point instead
+      // (RollingFrictionRolling's f_r_tangential: 003 Eq. 1, f_t = f_s +
+      // f_r); a per-law parameter, so the branch goes the same way for
+      // every contact of a run.
+      if constexpr (requires { Rolling::acts_tangentially(p.rolling); }) {
+        if (Rolling::acts_tangentially(p.rolling))
+          out.ft += r.fr;
+        else
+          out.fr = r.fr;
+      } else {
+        out.fr = r.fr;
+      }
       if constexpr (kWork) {
         work->roll += r.work_plastic;
         work->visc += r.work_visc;

@@ -110,6 +110,7 @@ PairStiffness stiffness_of(const typename Law::Params& p, double fn, const Conta
                   Law::TangentialPart::damping(p.tangential, in.inv_m_sum), 0.0};
   if constexpr (R::kActive) {
     k.ks += R::tangential_stiffness(p.rolling);
+    if constexpr (requires { R::tangential_damping(p.rolling); }) k.cs += R::tangential_damping(p.rolling);
     k.kr = R::rotational_stiffness(p.rolling, fn, in);
     k.cr = R::rotational_damping(p.rolling, fn, in);
   }

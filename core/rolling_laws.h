@@ -227,6 +227,19 @@ struct RRLinearRolling {
 // For equal discs this is a rolling moment R-bar f_r with R-bar = rho/2, the
 // RRLCM's form (k_r R-bar^2, limit mu_r R-bar f_n): the two readings of
 // "rolling resistance" meet.
+//
+// f_r_tangential = true (issue 13): Eq. 1 as written instead, f_t = f_s +
+// f_r, f_r added to the tangential force at the contact point, so a force
+// on both centres (equal and opposite) with the torques of a force at the
+// contact, and a share of the grain-average stress through the branch
+// vectors (it is in ContactOutput::ft, so in the records). The same spring,
+// dashpot and cap (capped_spring), the same U_r. What it does is the
+// reason the default is the other form: it does work f_r v_s, none in pure
+// rolling, and for equal discs it does not resist the relative rotation at
+// all (its torques on A and B, -rho f_r each, are equal: it turns the pair
+// together and pushes the centres apart along t). The ledger is kept with
+// the work f_r actually does, through the slip (eval); the spring's energy
+// that no work paid for is booked as negative rolling dissipation.
 struct RollingFrictionRolling {
   static constexpr std::array<const char*, 1> kNames{"rolling_friction"};
   struct Params {
@@ -236,9 +249,10 @@ struct RollingFrictionRolling {
     double k_theta = 0.0;   // N m/rad
     double c_theta = 0.0;   // N m s/rad
     double mu_theta = 0.0;  // -, rolling friction moment coefficient
+    bool f_r_tangential = false;  // true: f_r in f_t at the contact point (003 Eq. 1 as written); false: conjugate to v_r
     auto fields() {
-      auto& [a, b, c, d, e, f] = *this;
-      return std::tie(a, b, c, d, e, f);
+      auto& [a, b, c, d, e, f, g] = *this;
+      return std::tie(a, b, c, d, e, f, g);
     }
   };
   struct History {
@@ -265,7 +279,12 @@ struct RollingFrictionRolling {
       {"mu_theta", &Params::mu_theta, KeyRange::non_negative(), "-", "rolling friction moment coefficient (003 Table 2)",
        0.0, false, 0.1},
   }};
-  static constexpr std::array<SwitchKey<Params>, 0> kSwitches{};
+  static constexpr std::array<SwitchKey<Params>, 1> kSwitches{{
+      {"f_r_tangential", &Params::f_r_tangential,
+       "f_r added to the tangential force at the contact point, 003 Eq. 1 as written (f_t = f_s + f_r); "
+       "false: f_r conjugate to the rolling velocity (torques -/+ rho f_r / 2)",
+       false},
+  }};
   static void validate(const Params& p, const std::string& where) {
     if (!(p.k_r >= 0.0) || !(p.c_r >= 0.0) || !(p.mu_r >= 0.0) || !(p.k_theta >= 0.0) || !(p.c_theta >= 0.0) ||
         !(p.mu_theta >= 0.0))
@@ -287,19 +306,41 @@ struct RollingFrictionRolling {
     r.m = m.total;
     r.work_plastic = -0.5 * (f_old + f.spring) * f.plastic - 0.5 * (m_old + m.spring) * m.plastic;
     r.work_visc = -f.dash * du - m.dash * dtheta;
+    if (p.f_r_tangential) {
+      // At the contact point f_r does work through the slip, f_r v_s dt,
+      // not f_r v_r dt (the conjugate form's). The spring still stores
+      // -<f> (du - plastic) and the dashpot's force is f.dash, so: the
+      // dashpot dissipates -f.dash ds, and the rest of -<f> ds that the
+      // spring did not store is booked with the plastic part, -<f>
+      // (plastic + ds - du). In pure rolling (ds = 0) that is <f> (du -
+      // plastic) = -(the spring's gain): negative, energy the law made.
+      const double ds = in.vs * in.dt;  // m
+      r.work_plastic -= 0.5 * (f_old + f.spring) * (ds - du);
+      r.work_visc += f.dash * (du - ds);
+    }
     return r;
   }
+  // Whether the composed law adds f_r to f_t (ContactLaw::eval) instead of
+  // returning it as the generalised force of v_r.
+  static bool acts_tangentially(const Params& p) { return p.f_r_tangential; }
   static double energy(const Params& p, const History& h, double, const ContactInput&) {
     return (p.k_r > 0.0 ? 0.5 * h.fr * h.fr / p.k_r : 0.0) + (p.k_theta > 0.0 ? 0.5 * h.m * h.m / p.k_theta : 0.0);
   }
   // f_r's spring acts through torques rho f_r / 2: k_r rho^2 / 4 per body.
+  // At the contact point (f_r_tangential) it is a tangential force spring
+  // instead: k_r and c_r join k_s and c_s (tangential_stiffness,
+  // tangential_damping), which the step estimate also takes with the arm
+  // rho^2 for the rotation (core/world_time_step.cpp). Both bound what it
+  // does: its force follows U_r, whose rate is at most rho w / 2 per body
+  // (v_c . t / 2 on a wall), and acts with the arm rho.
   static double rotational_stiffness(const Params& p, double, const ContactInput& in) {
-    return p.k_theta + 0.25 * p.k_r * in.r_min * in.r_min;
+    return p.f_r_tangential ? p.k_theta : p.k_theta + 0.25 * p.k_r * in.r_min * in.r_min;
   }
   static double rotational_damping(const Params& p, double, const ContactInput& in) {
-    return p.c_theta + 0.25 * p.c_r * in.r_min * in.r_min;
+    return p.f_r_tangential ? p.c_theta : p.c_theta + 0.25 * p.c_r * in.r_min * in.r_min;
   }
-  static double tangential_stiffness(const Params&) { return 0.0; }
+  static double tangential_stiffness(const Params& p) { return p.f_r_tangential ? p.k_r : 0.0; }
+  static double tangential_damping(const Params& p) { return p.f_r_tangential ? p.c_r : 0.0; }
 };
 
 using IwashitaOdaLaw = ContactLaw<LinearNormal, CoulombTangential, IwashitaOdaRolling>;

@@ -21,7 +21,8 @@
 //     SHAP  Shapes        WALL  Walls (active included)     BOND  Bonds
 //     LAW   index of the AnyLawTable alternative (u32), n_materials (i32),
 //           params (vector; each Params as normal, tangential, rolling
-//           part, each part's fields in declaration order)
+//           part, each part's fields in declaration order; since version 3
+//           rolling_friction's f_r_tangential)
 //     PAIR  particle pairs, wall pairs (vectors of (a, b) as i32), then
 //           their histories (vectors, part by part like the params)
 //     EXCL  pairs excluded by hand (u64 keys); bonded pairs follow from BOND
@@ -78,7 +79,7 @@ struct World::Io {
 namespace {
 
 constexpr char kMagic[8] = {'\x89', 'S', 'B', 'W', 'O', 'R', 'L', 'D'};
-constexpr std::uint32_t kVersion = 2;  // 2: the raised-inertia factors in STEP
+constexpr std::uint32_t kVersion = 3;  // 2: the raised-inertia factors in STEP; 3: rolling_friction's f_r_tangential in LAW
 constexpr std::size_t kHeaderBytes = 32;
 
 std::uint64_t fnv1a(std::string_view bytes) {

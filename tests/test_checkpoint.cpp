@@ -337,7 +337,7 @@ TEST(Checkpoint, BadFilesAreRejectedWithANamedError) {
   flipped[good.size() / 2] ^= 0x10;
   expect_error(flipped, "corrupted");
   std::string version = good;
-  version[8] = 1;  // the format before the raised-inertia factors (this build writes 2)
+  version[8] = 1;  // the format before the raised-inertia factors (this build writes 3)
   expect_error(version, "format version 1");
   // A consistent header over a cut payload (a writer that stopped early):
   // the sections say what is missing.
