@@ -16,3 +16,9 @@ shearband_test(test_converge test_converge.cpp LIBS shearband_cases)
 # `shearband stability` (issue 14): the hard scenes at their fast sizes and
 # the checks they rely on. Its own executable: ctest -L test_stability.
 shearband_test(test_stability test_stability.cpp LIBS shearband_cases)
+# Issue 13: the imperfect specimen's jammed regions, the shaken reading
+# kept, the hexagonal specimens' size dispersity, their case keys.
+shearband_test(test_imperfect_jammed test_imperfect_jammed.cpp LIBS shearband_cases)
+# 003 Eq. 1 as written (issue 13): f_r in the tangential contact force,
+# beside the default form (core/rolling_laws.h, RollingFrictionRolling).
+shearband_test(test_rolling_friction_literal test_rolling_friction_literal.cpp LIBS shearband_cases)

@@ -63,8 +63,28 @@ void read_hex(CaseReader& r, BiaxialCase& c) {
   h.density = r.number("specimen.density", 2600.0, Range::positive(), "kg/m^3");
   h.material = kGrain;
   c.density = h.density;
+  h.radius_dispersity =
+      r.number("specimen.radius_dispersity", 0.0, Range::closed(0.0, 0.2), "-, radii uniform in [(1 - d) r, r]");
+  h.dispersity_seed = c.info.seed;
   c.hex.target_porosity = r.number("specimen.imperfection_porosity", 0.25, {0.0, 1.0, true, true}, "local porosity");
   c.hex.seed = c.info.seed;
+  // How the imperfect regions are filled (cases/specimens/sample_hex.h).
+  const std::string packing = r.choice("specimen.imperfection_packing", "shaken", {"shaken", "jammed"});
+  c.hex.packing = packing == "jammed" ? ImperfectionPacking::jammed : ImperfectionPacking::shaken;
+  // A jammed region grows with the case's grain stiffnesses and a friction
+  // of its own (-1: the case's contact.friction).
+  const double mu_grow = r.number("specimen.imperfection_growth_friction", -1.0, Range::at_least(-1.0),
+                                  "grain friction while a jammed region grows; -1 = contact.friction");
+  std::visit(
+      [&](const auto& t) {
+        const auto& p = t.at(kGrain, kGrain);
+        c.hex.jam.kn = p.normal.kn;
+        c.hex.jam.ks = p.tangential.ks;
+        c.hex.jam.friction = mu_grow >= 0.0 ? mu_grow : p.tangential.mu;
+      },
+      c.law);
+  if (mu_grow < 0.0 && mu_grow != -1.0)
+    r.fail("specimen.imperfection_growth_friction", "must be >= 0, or -1 for contact.friction");
   const std::size_t n = r.table_count("specimen.imperfection");
   for (std::size_t i = 0; i < n; ++i) {
     const std::string p = "specimen.imperfection[" + std::to_string(i) + "]";
@@ -112,6 +132,8 @@ BiaxialCase load_biaxial(CaseReader& r, CaseInfo info) {
   c.lateral = lateral == "walls" ? Lateral::kWalls : lateral == "grain_pressure" ? Lateral::kGrainPressure
                                                                                  : Lateral::kMembrane;
   c.pressure = r.number("boundary.pressure", 1e5, Range::positive(), "Pa, confining stress");
+  c.hex.jam.pressure = c.pressure;  // a jammed region's network is measured at it
+  c.hex.jam.thickness = c.world.thickness;
   c.grain_bin = r.number("boundary.grain_bin", 0.0, Range::non_negative(), "m, 0 = a quarter of the mean grain diameter");
 
   c.membrane.diameter = r.number("membrane.diameter", 0.5e-3, Range::positive(), "m (001 Table 2)");

@@ -137,10 +137,23 @@ Specimen build_hex_specimen(World& world, const ImperfectHexSpec& spec) {
     ImperfectSample h = imperfect_hex_specimen(spec);
     discs = std::move(h.discs);
     nlohmann::json regions = nlohmann::json::array();
-    for (const auto& r : h.report.regions)
-      regions.push_back(
-          {{"before", r.before}, {"removed", r.removed}, {"after", r.after}, {"porosity", r.porosity_after}});
+    const bool jammed = h.report.packing == ImperfectionPacking::jammed;
+    for (const auto& r : h.report.regions) {
+      nlohmann::json j = {{"before", r.before}, {"removed", r.removed}, {"after", r.after}, {"porosity", r.porosity_after}};
+      if (jammed) {  // sample_hex.h RegionReport: the network at the confining stress
+        j["count_rounds"] = r.count_rounds;
+        j["growth_friction"] = r.growth_friction;
+        j["mean_contacts"] = r.mean_contacts;
+        j["rattlers"] = r.rattlers;
+        j["mean_stress"] = r.mean_stress;
+        j["lattice_stress"] = r.lattice_stress;
+        j["max_overlap"] = r.max_overlap;
+        j["seconds"] = r.seconds;
+      }
+      regions.push_back(j);
+    }
     s.report["sample"] = {{"kind", "hex_imperfect"},
+                          {"packing", jammed ? "jammed" : "shaken"},
                           {"discs", h.report.discs},
                           {"box_porosity", h.report.box_porosity},
                           {"regions", regions}};
@@ -154,7 +167,14 @@ Specimen build_hex_specimen(World& world, const ImperfectHexSpec& spec) {
   const Vec2 lo = spec.specimen.origin;
   const Vec2 hi(lo.x() + width, lo.y() + height);
   s.walls = add_box(world, lo, hi, biaxial_box(lo, hi));
+  // Equal discs: 2r exactly; dispersed ones: their number mean.
   s.mean_diameter = 2.0 * r;
+  if (spec.specimen.radius_dispersity > 0.0) {
+    double sum = 0.0;
+    for (const DiscDef& d : discs) sum += 2.0 * d.radius;
+    s.mean_diameter = discs.empty() ? 0.0 : sum / static_cast<double>(discs.size());
+    s.report["sample"]["radius_dispersity"] = spec.specimen.radius_dispersity;
+  }
   return s;
 }
 

@@ -1,6 +1,7 @@
 #include "cases/specimens/sample_hex.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -8,7 +9,9 @@
 #include <string>
 
 #include "cases/specimens/sample_random.h"
+#include "cases/specimens/scene.h"
 #include "core/errors.h"
+#include "core/world.h"
 
 namespace sb::cases {
 
@@ -158,6 +161,17 @@ double region_distance(const Region& a, const Region& b) {
   return std::max(0.0, point_polygon_edge_distance(c.centre, p) - c.radius);
 }
 
+// Largest size dispersity offered (HexSpec::radius_dispersity): discs down
+// to 0.8 r. A "small" dispersity (issue 13); beyond it the lattice is no
+// longer the paper's specimen in any sense.
+constexpr double kMaxDispersity = 0.2;  // -
+
+// The radii of a dispersed lattice come from a generator of their own,
+// seeded through a seed_seq (its algorithm is fixed by the standard) with
+// this tag beside the case's seed, so that they share no stream with the
+// imperfections' generator seeded with the bare seed.
+constexpr std::uint64_t kDispersityStream = 0x6469737065727365ULL;  // "disperse"
+
 void check_spec(const HexSpec& s) {
   if (!(s.radius > 0.0) || !std::isfinite(s.radius))
     throw InputError("hex: radius must be > 0 m (got " + num(s.radius) + ")");
@@ -166,6 +180,9 @@ void check_spec(const HexSpec& s) {
   if (!(s.density > 0.0)) throw InputError("hex: density must be > 0 kg/m^3 (got " + num(s.density) + ")");
   if (!(s.gap > -s.radius) || !std::isfinite(s.gap))
     throw InputError("hex: gap must be > -radius, an overlap below one radius (got " + num(s.gap) + " m)");
+  if (!(s.radius_dispersity >= 0.0 && s.radius_dispersity <= kMaxDispersity))
+    throw InputError("hex: radius_dispersity must be in [0, " + num(kMaxDispersity) + "] (got " +
+                     num(s.radius_dispersity) + ")");
 }
 
 // Width and height of the bounding box (row spacing sqrt(3)/2 * pitch).
@@ -195,6 +212,14 @@ std::vector<DiscDef> lattice(const HexSpec& s, HexReport& rep) {
       out.push_back(d);
     }
   }
+  // Dispersity: r_i = r (1 - d u), u uniform in [0, 1), in lattice order.
+  // Shrinking only: the sites stay where the equal discs put them.
+  if (s.radius_dispersity > 0.0) {
+    std::seed_seq seq{static_cast<std::uint32_t>(s.dispersity_seed), static_cast<std::uint32_t>(s.dispersity_seed >> 32),
+                      static_cast<std::uint32_t>(kDispersityStream), static_cast<std::uint32_t>(kDispersityStream >> 32)};
+    std::mt19937_64 g(seq);
+    for (DiscDef& d : out) d.radius = r * (1.0 - s.radius_dispersity * draw_unit(g));
+  }
   rep.discs = static_cast<int>(out.size());
   rep.long_rows = (s.rows + 1) / 2;
   rep.short_rows = s.rows / 2;
@@ -213,6 +238,259 @@ double solid_in_region(const std::vector<DiscDef>& discs, const std::vector<char
   for (std::size_t i = 0; i < discs.size(); ++i)
     if (!removed[i]) s += disc_area_in_region(discs[i].position, discs[i].radius, g);
   return s;
+}
+
+
+// ------------------------------------------------------------ jammed fill
+//
+// A region filled by DEM (ImperfectionPacking::jammed, issue 13):
+//
+//  1. Every lattice disc with its centre in the region is removed. The
+//     lattice discs within kRingReach of the region's bounds stay, as fixed
+//     bodies (kDofAll at rest: infinitely stiff surroundings, as a
+//     consolidated lattice nearly is, 2.3e-4 strain at 0.1 MPa).
+//  2. The region's count n = round(((1 - target) A - S_ring) / a) with A its
+//     area, S_ring the fixed discs' area inside it (exact clipped measure)
+//     and a the mean disc area (pi r^2 for equal discs).
+//  3. n discs are placed at random (uniform in the region, rejected when
+//     they overlap a fixed disc at full size or a placed one, all placed at
+//     start_scale of their size: random sequential addition), in a World of
+//     their own, and grown to full size in growth_steps (expand_radii,
+//     cases/specimens/scene.h), then left to settle for settle_steps, with
+//     local damping and the growth friction.
+//  4. Loaded state: every disc of that world (region and ring) is swollen
+//     by the strain eps_p = p t / (sqrt(3) k_n) that the hexagonal lattice
+//     takes at the confining stress p (a lattice contact carries f = 2 p r t
+//     / sqrt(3) and overlaps f / k_n = 2 r eps_p), which compresses the
+//     cavity as the consolidated lattice around it is compressed, and the
+//     discs settle again. The contacts then are the region's network at
+//     that stress: their count per disc, the rattlers (fewer than 2), and
+//     the mean stress sum over contacts of d_c f_n / (2 t V) (d_c centre to
+//     contact point; the trace of the Love-Weber average, compression +),
+//     for the region's discs (V their area / (1 - porosity)) and for the
+//     ring's discs that touch six others of the ring (V the lattice cell
+//     sqrt(3)/2 a^2): the latter is p by construction, the check of the
+//     measure. The final radii are then set back (the output carries them).
+//  5. The region's porosity is measured exactly; discs that settle across
+//     the region's edge take area out of it, so if it is more than half a
+//     mean disc from the target, n is corrected by the deficit and steps 3
+//     to 5 are repeated (up to max_count_rounds; the closest is kept).
+//
+// Deterministic: one thread, the imperfections' std::mt19937_64.
+
+// Lattice discs within this many radii of a region's bounds are kept in the
+// region's world as its fixed surroundings: a region disc settles at most
+// about one radius beyond the edge (into the site of a removed disc whose
+// centre was just inside), so it can touch only discs within 3r.
+constexpr double kRingReach = 3.0;  // r
+
+// Random placement gives up after this many rejected positions in a row
+// (the density at start_scale 0.7 is about 0.37, far below random
+// sequential addition's jamming limit of 0.547 in 2D, so a few tries do).
+constexpr long long kMaxPlacementTries = 1'000'000;
+
+struct JamRound {
+  std::vector<DiscDef> fill;  // final radii
+  double solid = 0.0;         // m^2, ring + fill inside the region
+  double mean_contacts = 0.0, mean_stress = 0.0, lattice_stress = 0.0, max_overlap = 0.0;
+  int rattlers = 0;
+};
+
+JamRound jam_round(const std::vector<DiscDef>& ring, double s_ring, long long n, const Region& g,
+                   const ImperfectHexSpec& spec, std::mt19937_64& rng) {
+  const JamSpec& js = spec.jam;
+  const double r = spec.specimen.radius, d = spec.specimen.radius_dispersity, s0 = js.start_scale;
+  const double pitch = 2.0 * r + spec.specimen.gap;
+  JamRound out;
+
+  // Placement: radii drawn first (dispersity as the lattice's), then centres.
+  std::vector<DiscDef> fill(static_cast<std::size_t>(n));
+  for (DiscDef& f : fill) {
+    f.radius = d > 0.0 ? r * (1.0 - d * draw_unit(rng)) : r;
+    f.density = spec.specimen.density;
+    f.material = spec.specimen.material;
+  }
+  const Rect b = region_bounds(g);
+  for (std::size_t k = 0; k < fill.size(); ++k) {
+    long long tries = 0;
+    for (;;) {
+      if (++tries > kMaxPlacementTries)
+        throw InputError("imperfections: could not place region disc " + std::to_string(k + 1) + " of " +
+                         std::to_string(n) + " at start_scale " + num(s0) + "; lower the start scale");
+      const Vec2 p(b.lo.x() + (b.hi.x() - b.lo.x()) * draw_unit(rng), b.lo.y() + (b.hi.y() - b.lo.y()) * draw_unit(rng));
+      if (!in_region(p, g)) continue;
+      const double rk = s0 * fill[k].radius;
+      bool free = true;
+      for (const DiscDef& q : ring) {
+        const double rs = rk + q.radius;
+        if ((q.position - p).squaredNorm() < rs * rs) {
+          free = false;
+          break;
+        }
+      }
+      for (std::size_t j = 0; free && j < k; ++j) {
+        const double rs = rk + s0 * fill[j].radius;
+        if ((fill[j].position - p).squaredNorm() < rs * rs) free = false;
+      }
+      if (!free) continue;
+      fill[k].position = p;
+      break;
+    }
+  }
+
+  // The region's world: ring fixed, fill grown (LinearLaw, no dashpots:
+  // the local damping settles it).
+  WorldSettings ws;
+  ws.thickness = js.thickness;
+  ws.local_damping = js.local_damping;
+  World w(ws);
+  LinearLaw::Params lp;
+  lp.normal.kn = js.kn;
+  lp.tangential.ks = js.ks;
+  lp.tangential.mu = js.friction;
+  w.set_law(LawTable<LinearLaw>(1, lp));
+  const Index n_ring = static_cast<Index>(ring.size());
+  std::vector<double> final_radius;
+  for (const DiscDef& q : ring) {
+    DiscDef f = q;
+    f.material = 0;
+    f.fixed = kDofAll;
+    w.add_disc(f);
+    final_radius.push_back(q.radius);
+  }
+  std::vector<Index> grown;
+  std::vector<double> grown_radius;
+  for (const DiscDef& q : fill) {
+    DiscDef f = q;
+    f.material = 0;
+    f.radius = s0 * q.radius;
+    grown.push_back(w.add_disc(f));
+    grown_radius.push_back(q.radius);
+    final_radius.push_back(q.radius);
+  }
+  const double rho = spec.specimen.density;
+  expand_radii(w, grown, grown_radius, s0, js.growth_steps, rho);
+  w.run(js.settle_steps);
+
+  // Loaded state (step 4 above).
+  const double eps = js.pressure * js.thickness / (std::sqrt(3.0) * js.kn);
+  const Index n_all = w.bodies().size();
+  for (Index i = 0; i < n_all; ++i) w.set_disc_radius(i, (1.0 + eps) * final_radius[static_cast<std::size_t>(i)], rho);
+  w.run(js.settle_steps);
+  w.record_contacts_next_step();
+  w.step();
+  std::vector<int> contacts(static_cast<std::size_t>(n_all), 0), ring_contacts(static_cast<std::size_t>(n_all), 0);
+  std::vector<double> moment_sum(static_cast<std::size_t>(n_all), 0.0);  // N m, sum of d_c f_n
+  for (const ContactRecord& c : w.recorded_contacts()) {
+    if (c.a < 0 || !(c.fn > 0.0)) continue;
+    for (const Index i : {c.a, c.b}) {
+      const std::size_t u = static_cast<std::size_t>(i);
+      ++contacts[u];
+      if (c.a < n_ring && c.b < n_ring) ++ring_contacts[u];
+      moment_sum[u] += (c.point - w.bodies().pos[u]).norm() * c.fn;
+    }
+  }
+  const double t = js.thickness;
+  double lattice_sum = 0.0;
+  int lattice_discs = 0;
+  for (Index i = 0; i < n_ring; ++i) {
+    const std::size_t u = static_cast<std::size_t>(i);
+    if (ring_contacts[u] == 6 && contacts[u] == 6) {
+      lattice_sum += moment_sum[u];
+      ++lattice_discs;
+    }
+  }
+  const double cell = 0.5 * std::sqrt(3.0) * pitch * pitch;  // m^2 per lattice disc
+  out.lattice_stress = lattice_discs > 0 ? lattice_sum / (2.0 * t * cell * lattice_discs) : 0.0;
+  double fill_sum = 0.0, fill_area = 0.0;
+  int fill_contacts = 0;
+  for (std::size_t k = 0; k < fill.size(); ++k) {
+    const std::size_t u = static_cast<std::size_t>(n_ring) + k;
+    fill_contacts += contacts[u];
+    if (contacts[u] < 2) ++out.rattlers;
+    fill_sum += moment_sum[u];
+    fill_area += kPi * fill[k].radius * fill[k].radius;
+    fill[k].position = w.bodies().pos[u];
+  }
+  out.mean_contacts = fill.empty() ? 0.0 : static_cast<double>(fill_contacts) / static_cast<double>(fill.size());
+  out.solid = s_ring;
+  for (const DiscDef& f : fill) out.solid += disc_area_in_region(f.position, f.radius, g);
+  const double area = region_area(g), poro = 1.0 - out.solid / area;
+  out.mean_stress = fill_area > 0.0 ? fill_sum * (1.0 - poro) / (2.0 * t * fill_area) : 0.0;
+  // Largest overlap left at the final radii (region with region and ring).
+  for (std::size_t k = 0; k < fill.size(); ++k) {
+    for (const DiscDef& q : ring)
+      out.max_overlap = std::max(out.max_overlap, q.radius + fill[k].radius - (q.position - fill[k].position).norm());
+    for (std::size_t j = k + 1; j < fill.size(); ++j)
+      out.max_overlap =
+          std::max(out.max_overlap, fill[j].radius + fill[k].radius - (fill[j].position - fill[k].position).norm());
+  }
+  out.fill = std::move(fill);
+  return out;
+}
+
+// Steps 1, 2 and 5 of the jammed fill: removes the region's lattice discs
+// (marks them in `removed`), appends the fill to `added`.
+void jam_region(const std::vector<DiscDef>& discs, std::vector<char>& removed, const Region& g,
+                const ImperfectHexSpec& spec, std::mt19937_64& rng, RegionReport& rr, std::vector<DiscDef>& added) {
+  // The fixed surroundings: the kept lattice discs near the region and
+  // (regions may be as close as 2r) any earlier region's discs near it.
+  const auto t0 = std::chrono::steady_clock::now();
+  const double r = spec.specimen.radius, d = spec.specimen.radius_dispersity;
+  rr.porosity_before = 1.0 - solid_in_region(discs, removed, g) / rr.area;
+  for (std::size_t i = 0; i < discs.size(); ++i)
+    if (!removed[i] && in_region(discs[i].position, g)) {
+      removed[i] = 1;
+      ++rr.before;
+    }
+  rr.removed = rr.before;
+  const Rect b = region_bounds(g);
+  const double reach = kRingReach * r;
+  std::vector<DiscDef> ring;
+  double s_ring = 0.0;
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    const Vec2& p = discs[i].position;
+    if (removed[i] || p.x() < b.lo.x() - reach || p.x() > b.hi.x() + reach || p.y() < b.lo.y() - reach ||
+        p.y() > b.hi.y() + reach)
+      continue;
+    ring.push_back(discs[i]);
+    s_ring += disc_area_in_region(p, discs[i].radius, g);
+  }
+  for (const DiscDef& q : added) {
+    const Vec2& p = q.position;
+    if (p.x() < b.lo.x() - reach || p.x() > b.hi.x() + reach || p.y() < b.lo.y() - reach || p.y() > b.hi.y() + reach)
+      continue;
+    ring.push_back(q);
+    s_ring += disc_area_in_region(p, q.radius, g);
+  }
+  // Mean disc area: E[(1 - d u)^2] = 1 - d + d^2 / 3 for u uniform in [0, 1).
+  const double a = kPi * r * r * (1.0 - d + d * d / 3.0);
+  const double s_target = (1.0 - spec.target_porosity) * rr.area;
+  long long n = std::max(0LL, std::llround((s_target - s_ring) / a));
+  JamRound best;
+  bool have = false;
+  for (int round = 1; round <= spec.jam.max_count_rounds; ++round) {
+    JamRound j = jam_round(ring, s_ring, n, g, spec, rng);
+    rr.count_rounds = round;
+    const double deficit = s_target - j.solid;
+    if (!have || std::abs(deficit) < std::abs(s_target - best.solid)) {
+      best = std::move(j);
+      have = true;
+    }
+    if (std::abs(deficit) <= 0.5 * a) break;
+    const long long dn = std::llround(deficit / a);
+    n = std::max(0LL, n + (dn != 0 ? dn : (deficit > 0.0 ? 1 : -1)));
+  }
+  rr.placed = static_cast<int>(best.fill.size());
+  rr.after = rr.placed;
+  rr.growth_friction = spec.jam.friction;
+  rr.mean_contacts = best.mean_contacts;
+  rr.rattlers = best.rattlers;
+  rr.mean_stress = best.mean_stress;
+  rr.lattice_stress = best.lattice_stress;
+  rr.max_overlap = best.max_overlap;
+  added.insert(added.end(), best.fill.begin(), best.fill.end());
+  rr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
@@ -346,6 +624,21 @@ ImperfectSample imperfect_hex_specimen(const ImperfectHexSpec& spec) {
     throw InputError("imperfections: initial_step must be in (0, 1] radii (got " + num(spec.initial_step) + ")");
   if (!(spec.shake_radius_scale > 0.0 && spec.shake_radius_scale <= 1.0))
     throw InputError("imperfections: shake_radius_scale must be in (0, 1] (got " + num(spec.shake_radius_scale) + ")");
+  if (spec.packing == ImperfectionPacking::jammed) {
+    const JamSpec& j = spec.jam;
+    if (!(j.kn > 0.0)) throw InputError("imperfections: jam.kn must be > 0 N/m (got " + num(j.kn) + ")");
+    if (!(j.ks >= 0.0)) throw InputError("imperfections: jam.ks must be >= 0 N/m (got " + num(j.ks) + ")");
+    if (!(j.friction >= 0.0)) throw InputError("imperfections: jam.friction must be >= 0 (got " + num(j.friction) + ")");
+    if (!(j.pressure > 0.0)) throw InputError("imperfections: jam.pressure must be > 0 Pa (got " + num(j.pressure) + ")");
+    if (!(j.thickness > 0.0))
+      throw InputError("imperfections: jam.thickness must be > 0 m (got " + num(j.thickness) + ")");
+    if (!(j.start_scale > 0.0 && j.start_scale < 1.0))
+      throw InputError("imperfections: jam.start_scale must be in (0, 1) (got " + num(j.start_scale) + ")");
+    if (j.growth_steps < 1 || j.settle_steps < 0 || j.max_count_rounds < 1)
+      throw InputError("imperfections: jam.growth_steps and jam.max_count_rounds must be >= 1, jam.settle_steps >= 0");
+    if (!(j.local_damping >= 0.0 && j.local_damping < 1.0))
+      throw InputError("imperfections: jam.local_damping must be in [0, 1) (got " + num(j.local_damping) + ")");
+  }
   if (spec.max_growth_sweeps < 0)
     throw InputError("imperfections: max_growth_sweeps must be >= 0 (got " + std::to_string(spec.max_growth_sweeps) +
                      ")");
@@ -377,10 +670,16 @@ ImperfectSample imperfect_hex_specimen(const ImperfectHexSpec& spec) {
   std::mt19937_64 rng(spec.seed);
   const double disc_area = kPi * r * r;
 
+  std::vector<DiscDef> added;  // the jammed regions' discs
   for (const Region& g : spec.regions) {
     RegionReport rr;
     rr.area = region_area(g);
     rr.porosity_target = spec.target_porosity;
+    if (spec.packing == ImperfectionPacking::jammed) {
+      jam_region(discs, removed, g, spec, rng, rr, added);
+      rep.regions.push_back(rr);
+      continue;
+    }
     std::vector<std::size_t> members, candidates;
     for (std::size_t i = 0; i < discs.size(); ++i)
       if (in_region(discs[i].position, g)) {
@@ -514,6 +813,8 @@ ImperfectSample imperfect_hex_specimen(const ImperfectHexSpec& spec) {
 
   for (std::size_t i = 0; i < discs.size(); ++i)
     if (!removed[i]) out.discs.push_back(discs[i]);
+  out.discs.insert(out.discs.end(), added.begin(), added.end());
+  rep.packing = spec.packing;
   // Final porosities by the exact measure over the final discs.
   for (std::size_t k = 0; k < spec.regions.size(); ++k) {
     const Region& g = spec.regions[k];

@@ -85,6 +85,15 @@ struct HexSpec {
   int material = 0;
   Vec2 origin{0.0, 0.0};  // m, lower-left corner of the bounding box
   double gap = 0.0;       // m, added to the neighbour distance (pitch 2r + gap); 0 = exact touching (the paper)
+  // Size dispersity d in [0, 0.2] (-): each disc's radius is drawn
+  // uniformly in [(1 - d) r, r] (shrinking only, so the lattice stays free
+  // of overlaps; the discs then touch nowhere until consolidated). 0 = the
+  // paper's equal discs (003 §3), and no number is drawn: the lattice is
+  // bit for bit the one without the option. Issue 13 asks whether a small
+  // dispersity ("PFC specimens are rarely perfectly equal") explains 003's
+  // strengths.
+  double radius_dispersity = 0.0;
+  std::uint64_t dispersity_seed = 1;  // std::mt19937_64 seed of the radii (the case's seed), through a seed_seq of its own
 };
 
 struct HexReport {
@@ -114,8 +123,38 @@ struct Region {
   Polygon polygon;  // Shape::polygon
 };
 
+// How a region is filled (issue 13, deliverable 2).
+//   shaken: k lattice discs wholly inside are removed and the rest shaken
+//           by hard-disc Monte Carlo (above); the region ends as a loose
+//           cloud of few contacts.
+//   jammed: every lattice disc with its centre in the region is removed
+//           and the region's disc count (from the exact window measure,
+//           for the target porosity) is placed at random at a reduced
+//           radius and grown to r by DEM in a world of its own, against
+//           the surrounding lattice held fixed (JamSpec below).
+enum class ImperfectionPacking { shaken, jammed };
+
+// The DEM growth of a jammed region. Contacts: linear spring-dashpot with
+// Coulomb friction (core/contact_law.h LinearLaw), the case's stiffnesses
+// and a growth friction of its own (the case's friction is restored for
+// shearing: only the positions leave this world).
+struct JamSpec {
+  double kn = 2.5e8;             // N/m, grain normal stiffness (the case's contact.kn; 003 Table 1)
+  double ks = 2.0e8;             // N/m, grain tangential stiffness (contact.ks; 003 Table 1)
+  double friction = 0.5;         // -, grain friction while growing (003 Table 1's 0.5 unless the case says)
+  double pressure = 1e5;         // Pa, the confining stress at which the region's stress is compared (003 §3)
+  double thickness = 1.0;        // m, disc thickness (the case's world.thickness)
+  double start_scale = 0.7;      // (0, 1): placement radius / final radius
+  int growth_steps = 20000;      // DEM steps of the radius growth (expand_radii)
+  int settle_steps = 10000;      // DEM steps at full size (and again once loaded), local damping on
+  double local_damping = 0.7;    // [0, 1), PFC alpha while growing
+  int max_count_rounds = 4;      // tries at the disc count (each re-places and re-grows) to land within half a disc
+};
+
 struct ImperfectHexSpec {
   HexSpec specimen;
+  ImperfectionPacking packing = ImperfectionPacking::shaken;
+  JamSpec jam;                      // packing = jammed only
   std::vector<Region> regions;      // disjoint, at least 2r apart, inside the box shrunk by r
   double target_porosity = 0.25;    // local porosity in each region (003 §4)
   std::uint64_t seed = 1;           // std::mt19937_64 seed: removal choice and shaking
@@ -135,10 +174,25 @@ struct RegionReport {
   double mean_displacement = 0.0;  // m, mean over the shaken discs of the distance from their lattice sites
   long long moves_tried = 0, moves_accepted = 0;
   int growth_sweeps = 0;  // sweeps spent growing the discs back to r
+  // packing = jammed only (0 for shaken). The contact network is measured
+  // with every disc of the region and of the fixed ring around it swollen
+  // by the lattice's elastic strain at the confining stress (see
+  // sample_hex.cpp "Loaded state"), i.e. the cavity compressed as the
+  // lattice is at that stress.
+  int placed = 0;               // discs placed in the region (== after)
+  int count_rounds = 0;         // placements tried to get the porosity within half a disc
+  double growth_friction = 0.0; // -, grain friction while growing
+  double mean_contacts = 0.0;   // loaded contacts per region disc (with the ring discs and each other)
+  int rattlers = 0;             // region discs with fewer than 2 loaded contacts
+  double mean_stress = 0.0;     // Pa, region discs' mean stress, sum of d_c f_n over their contacts / (2 t V)
+  double lattice_stress = 0.0;  // Pa, the same measure over the ring's six-fold lattice discs (p, analytically)
+  double max_overlap = 0.0;     // m, largest overlap left among the final discs (at full radius)
+  double seconds = 0.0;         // s, wall time of the DEM fill (not reproducible; a report only)
 };
 
 struct ImperfectReport {
   HexReport regular;          // the specimen before the imperfections
+  ImperfectionPacking packing = ImperfectionPacking::shaken;
   int discs = 0;              // after
   double box_porosity = 0.0;  // after, same bounding box
   std::vector<RegionReport> regions;
