@@ -22,3 +22,5 @@ shearband_test(test_imperfect_jammed test_imperfect_jammed.cpp LIBS shearband_ca
 # 003 Eq. 1 as written (issue 13): f_r in the tangential contact force,
 # beside the default form (core/rolling_laws.h, RollingFrictionRolling).
 shearband_test(test_rolling_friction_literal test_rolling_friction_literal.cpp LIBS shearband_cases)
+# `shearband report` (issue 13): paper differences, orderings, variants.
+shearband_test(test_report test_report.cpp LIBS shearband_cases)

@@ -313,10 +313,19 @@ std::string write_report(const ReportOptions& o) {
     } else {
       md << "(this build has no renderer: no set figures)\n\n";
     }
+    // Each run's strips are copied beside the report (<run>_<figure>), so
+    // the report's folder stands on its own when the runs are gone; the
+    // other figures are linked where they are.
     for (const RunData* r : members) {
+      for (const char* f : {"effective_strain_strip.png", "rotation_strip.png"}) {
+        const fs::path from = r->dir / "figures" / f;
+        if (!fs::exists(from)) continue;
+        const fs::path to = out / (r->label + "_" + f);
+        fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+        md << "![" << r->label << " " << f << "](" << link(out, to) << ")\n\n";
+      }
       std::vector<std::string> figs;
-      for (const char* f : {"effective_strain_strip.png", "rotation_strip.png", "effective_strain_end.png",
-                            "rotation_end.png", "deformed_end.png"})
+      for (const char* f : {"effective_strain_end.png", "rotation_end.png", "deformed_end.png"})
         if (fs::exists(r->dir / "figures" / f)) figs.push_back(f);
       if (figs.empty()) continue;
       md << "- " << r->label << ":";

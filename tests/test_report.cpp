@@ -1,0 +1,120 @@
+// `shearband report` (issue 13, deliverable 6; cases/app/report.h) on runs
+// written by hand here: the differences from the paper, the orderings'
+// verdicts and the variants table are checked against values worked out
+// from the hand-made summaries, not against an earlier report.
+#include "cases/app/report.h"
+#include "cases/input/case_reader.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+#ifdef SHEARBAND_HAVE_RENDER
+#include "lsan_mesa.h"
+#endif
+
+namespace fs = std::filesystem;
+using namespace sb::cases;
+using nlohmann::json;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("shearband_report_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// A finished run as the report reads it: summary.json (peak, case echo
+// with [case.reference]) and series.csv with a volumetric strain whose
+// smallest value is min_ev.
+void write_run(const fs::path& dir, const std::string& name, double peak_q, double strain_at_peak, double min_ev,
+               const json& reference, double friction = 0.5) {
+  fs::create_directories(dir);
+  json s;
+  s["peak"] = {{"q", peak_q}, {"axial_strain_at_peak_q", strain_at_peak}, {"stress_ratio", 0.4}};
+  s["residual"] = {{"q", 0.8 * peak_q}, {"stress_ratio", 0.3}};
+  s["wall_s"] = 1.0;
+  s["case"] = {{"case", {{"name", name}, {"reference", reference}}}, {"contact", {{"friction", friction}}}};
+  std::ofstream(dir / "summary.json") << s.dump(2);
+  std::ofstream csv(dir / "series.csv");
+  csv << "axial_strain,q,stress_ratio,volumetric_strain\n";
+  csv << "0,0,0,0\n";
+  csv << strain_at_peak << "," << peak_q << ",0.4," << 0.5 * min_ev << "\n";
+  csv << 2.0 * strain_at_peak << "," << 0.8 * peak_q << ",0.3," << min_ev << "\n";
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(Report, PaperDifferencesAndOrderingsFromTheSummaries) {
+  const fs::path root = scratch("orderings");
+  // a: 6 MPa against the paper's 5 MPa (+20%), at 2% against 2.5% (-20%);
+  // it states that it peaks above b (6 > 4: yes) and dilates more than b
+  // (its largest dilation 0.01 against b's 0.02: no), and that it peaks
+  // above c, which was not run.
+  const json ref_a = {{"source", "paper Fig. 1"},
+                      {"peak_q", 5e6},
+                      {"axial_strain_at_peak_q", 0.025},
+                      {"peak_q_above", {"set_b", "set_c"}},
+                      {"dilates_more_than", {"set_b"}}};
+  write_run(root / "run_a", "set_a", 6e6, 0.02, -0.01, ref_a);
+  write_run(root / "run_b", "set_b", 4e6, 0.03, -0.02, json::object());
+  ReportOptions o;
+  o.runs = {(root / "run_a").string(), (root / "run_b").string()};
+  o.out = (root / "report").string();
+  const std::string md = slurp(write_report(o));
+  EXPECT_NE(md.find("## set"), std::string::npos);
+  EXPECT_NE(md.find("| run_a | peak q | 5 MPa (paper Fig. 1) | 6 MPa | +20% |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| run_a | axial strain at peak q | 2.5 % (paper Fig. 1) | 2 % | -20% |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("1 of 2 reproduced"), std::string::npos) << md;
+  EXPECT_NE(md.find("| set_a peaks higher (q) than set_b | 6e+06 against 4e+06 | yes |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| set_a dilates more than set_b | 0.01 against 0.02 | **no** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| set_a peaks higher (q) than set_c | not run |"), std::string::npos) << md;
+  // No band was measured in these runs: the runs table says so.
+  EXPECT_NE(md.find("not measured"), std::string::npos);
+  fs::remove_all(root);
+}
+
+TEST(Report, VariantsNameTheKeyThatDiffers) {
+  const fs::path root = scratch("variants");
+  write_run(root / "mu05", "set_x", 5e6, 0.02, -0.01, json::object(), 0.5);
+  write_run(root / "mu03", "set_x", 3e6, 0.02, -0.01, json::object(), 0.3);
+  ReportOptions o;
+  o.runs = {(root / "mu05").string(), (root / "mu03").string()};
+  o.out = (root / "report").string();
+  const std::string md = slurp(write_report(o));
+  EXPECT_NE(md.find("| set_x | mu05 | contact.friction = 0.5 | 5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| set_x | mu03 | contact.friction = 0.3 | 3 |"), std::string::npos) << md;
+  fs::remove_all(root);
+}
+
+TEST(Report, AMissingRunIsNamed) {
+  const fs::path root = scratch("missing");
+  ReportOptions o;
+  o.runs = {(root / "nothing_here").string()};
+  o.out = (root / "report").string();
+  try {
+    write_report(o);
+    FAIL() << "expected a CaseError";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing_here/summary.json: not found"), std::string::npos) << e.what();
+  }
+  o.runs.clear();
+  EXPECT_THROW(write_report(o), CaseError);
+  fs::remove_all(root);
+}
