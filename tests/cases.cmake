@@ -24,3 +24,5 @@ shearband_test(test_imperfect_jammed test_imperfect_jammed.cpp LIBS shearband_ca
 shearband_test(test_rolling_friction_literal test_rolling_friction_literal.cpp LIBS shearband_cases)
 # `shearband report` (issue 13): paper differences, orderings, variants.
 shearband_test(test_report test_report.cpp LIBS shearband_cases)
+# The orderings the papers state, on the quick case (issue 13): release only.
+shearband_test(test_orderings test_orderings.cpp LIBS shearband_cases)
