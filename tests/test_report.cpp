@@ -62,7 +62,7 @@ std::string slurp(const fs::path& p) {
 
 TEST(Report, PaperDifferencesAndOrderingsFromTheSummaries) {
   const fs::path root = scratch("orderings");
-  // a: 6 MPa against the paper's 5 MPa (+20%), at 2% against 2.5% (-20%);
+  // a: 6 MPa against the paper's 5 MPa (+20%), at 2.2% against 2.5% (-12%);
   // it states that it peaks above b (6 > 4: yes) and dilates more than b
   // (its largest dilation 0.01 against b's 0.02: no), and that it peaks
   // above c, which was not run.
@@ -71,7 +71,7 @@ TEST(Report, PaperDifferencesAndOrderingsFromTheSummaries) {
                       {"axial_strain_at_peak_q", 0.025},
                       {"peak_q_above", {"set_b", "set_c"}},
                       {"dilates_more_than", {"set_b"}}};
-  write_run(root / "run_a", "set_a", 6e6, 0.02, -0.01, ref_a);
+  write_run(root / "run_a", "set_a", 6e6, 0.022, -0.01, ref_a);
   write_run(root / "run_b", "set_b", 4e6, 0.03, -0.02, json::object());
   ReportOptions o;
   o.runs = {(root / "run_a").string(), (root / "run_b").string()};
@@ -79,7 +79,10 @@ TEST(Report, PaperDifferencesAndOrderingsFromTheSummaries) {
   const std::string md = slurp(write_report(o));
   EXPECT_NE(md.find("## set"), std::string::npos);
   EXPECT_NE(md.find("| run_a | peak q | 5 MPa (paper Fig. 1) | 6 MPa | +20% |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| run_a | axial strain at peak q | 2.5 % (paper Fig. 1) | 2 % | -20% |"), std::string::npos)
+  EXPECT_NE(md.find("| run_a | axial strain at peak q | 2.5 % (paper Fig. 1) | 2.2 % | -12% |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("0 of 2 paper values are within 10% of ours; we differ most in the peak q of run_a (+20%)."),
+            std::string::npos)
       << md;
   EXPECT_NE(md.find("1 of 2 reproduced"), std::string::npos) << md;
   EXPECT_NE(md.find("| set_a peaks higher (q) than set_b | 6e+06 against 4e+06 | yes |"), std::string::npos) << md;
@@ -100,6 +103,25 @@ TEST(Report, VariantsNameTheKeyThatDiffers) {
   const std::string md = slurp(write_report(o));
   EXPECT_NE(md.find("| set_x | mu05 | contact.friction = 0.5 | 5 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| set_x | mu03 | contact.friction = 0.3 | 3 |"), std::string::npos) << md;
+  fs::remove_all(root);
+}
+
+// A run that stopped has failure.json and a partial series, no summary:
+// it is listed with its diagnosis and the largest q it reached.
+TEST(Report, AStoppedRunIsListedWithItsDiagnosis) {
+  const fs::path root = scratch("stopped");
+  write_run(root / "good", "set_s", 5e6, 0.02, -0.01, json::object());
+  fs::create_directories(root / "bad");
+  std::ofstream(root / "bad" / "failure.json") << json{{"error", "step 7: overlap 0.6 of the radius"}}.dump();
+  {
+    std::ofstream p(root / "bad" / "series.csv.partial");
+    p << "axial_strain,q\n0,0\n0.01,3e6\n0.02,7e6\n0.03,2e6\n";
+  }
+  ReportOptions o;
+  o.runs = {(root / "good").string(), (root / "bad").string()};
+  o.out = (root / "report").string();
+  const std::string md = slurp(write_report(o));
+  EXPECT_NE(md.find("| bad | 3 | 7, 2 | step 7: overlap 0.6 of the radius |"), std::string::npos) << md;
   fs::remove_all(root);
 }
 

@@ -28,6 +28,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// A paper value and ours "agree" within this relative difference (the
+// plain sentence above each set's table; the table gives every difference).
+constexpr double kAgreement = 0.10;  // -
+
 struct RunData {
   fs::path dir;
   std::string label;  // the folder's name
@@ -36,6 +40,17 @@ struct RunData {
   json summary;
   json reference;      // [case.reference], or an empty object
   double min_ev = kNaN;  // -, smallest volumetric strain of the series (largest dilation: most negative)
+  // The deviator measured on the platens instead of the grains' average:
+  // sigma_axial_platen - sigma_lateral_boundary, its largest record (Pa)
+  // and where (-).
+  double platen_peak_q = kNaN, platen_peak_strain = kNaN;
+};
+
+// A run that stopped (failure.json, no summary.json): its diagnosis and
+// what its partial series reached.
+struct StoppedRun {
+  std::string label, error;
+  double peak_q = kNaN, peak_strain = kNaN, last_strain = kNaN;  // Pa, -, -
 };
 
 double number_at(const json& j, std::initializer_list<const char*> path) {
@@ -134,11 +149,26 @@ void flatten(const json& j, const std::string& prefix, std::map<std::string, std
   out[prefix] = j.is_string() ? j.get<std::string>() : j.dump();
 }
 
+void platen_peak(const CsvTable& t, double& q, double& strain) {
+  if (!t.has("sigma_axial_platen") || !t.has("sigma_lateral_boundary") || !t.has("axial_strain")) return;
+  const auto a = t.column("sigma_axial_platen"), l = t.column("sigma_lateral_boundary"), ea = t.column("axial_strain");
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::isnan(q) || a[i] - l[i] > q) {
+      q = a[i] - l[i];
+      strain = ea[i];
+    }
+}
+
+std::string run_label(const fs::path& dir) {
+  std::string label = fs::path(dir).lexically_normal().filename().string();
+  if (label.empty()) label = fs::path(dir).lexically_normal().parent_path().filename().string();
+  return label;
+}
+
 RunData load_run(const fs::path& dir) {
   RunData r;
   r.dir = dir;
-  r.label = fs::path(dir).lexically_normal().filename().string();
-  if (r.label.empty()) r.label = fs::path(dir).lexically_normal().parent_path().filename().string();
+  r.label = run_label(dir);
   const fs::path s = dir / "summary.json";
   if (!fs::exists(s)) throw CaseError("report: " + s.string() + ": not found (is " + dir.string() + " a finished run?)");
   r.summary = read_json(s);
@@ -154,8 +184,32 @@ RunData load_run(const fs::path& dir) {
       const auto ev = t.column("volumetric_strain");
       if (!ev.empty()) r.min_ev = *std::min_element(ev.begin(), ev.end());
     }
+    platen_peak(t, r.platen_peak_q, r.platen_peak_strain);
   }
   return r;
+}
+
+StoppedRun load_stopped(const fs::path& dir, const std::string& label) {
+  StoppedRun s;
+  s.label = label;
+  const json f = read_json(dir / "failure.json");
+  s.error = f.value("error", std::string("(no diagnosis)"));
+  const fs::path partial = dir / "series.csv.partial";
+  if (fs::exists(partial)) {
+    try {
+      const CsvTable t = read_csv(partial);
+      if (t.has("q") && t.has("axial_strain") && !t.rows.empty()) {
+        const auto q = t.column("q"), ea = t.column("axial_strain");
+        const auto i = static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin());
+        s.peak_q = q[i];
+        s.peak_strain = ea[i];
+        s.last_strain = ea.back();
+      }
+    } catch (const std::exception&) {
+      // A partial series cut in the middle of a line: no numbers.
+    }
+  }
+  return s;
 }
 
 std::string link(const fs::path& from_dir, const fs::path& file) {
@@ -163,8 +217,9 @@ std::string link(const fs::path& from_dir, const fs::path& file) {
 }
 
 void runs_table(std::ostream& md, const std::vector<const RunData*>& runs) {
-  md << "| run | case | I | wall (s) | peak q (MPa) | at axial strain (%) | peak t/s | residual t/s | band: angle (\u00b0), "
-        "width (d) | onset (%) | quasi-static |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| run | case | I | wall (s) | peak q (MPa) | at axial strain (%) | on the platens: peak q (MPa), at (%) | peak t/s "
+        "| residual t/s | band: angle (\u00b0), width (d) | onset (%) | quasi-static |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RunData* r : runs) {
     const json& s = r->summary;
     const json* b = first_band(*r);
@@ -177,6 +232,7 @@ void runs_table(std::ostream& md, const std::vector<const RunData*>& runs) {
     md << "| " << r->label << " | " << r->name << " | " << fmt(number_at(s, {"case", "shear", "inertial_number"}))
        << " | " << fmt(number_at(s, {"wall_s"}), 4) << " | " << fmt(1e-6 * number_at(s, {"peak", "q"}))
        << " | " << fmt(100.0 * number_at(s, {"peak", "axial_strain_at_peak_q"})) << " | "
+       << fmt(1e-6 * r->platen_peak_q) << ", " << fmt(100.0 * r->platen_peak_strain) << " | "
        << fmt(number_at(s, {"peak", "stress_ratio"})) << " | " << fmt(number_at(s, {"residual", "stress_ratio"}))
        << " | " << band << " | " << fmt(100.0 * onset_of(*r)) << " | " << quasi << " |\n";
   }
@@ -188,7 +244,13 @@ std::string write_report(const ReportOptions& o) {
   if (o.runs.empty()) throw CaseError("report: give at least one run directory");
   if (o.out.empty()) throw CaseError("report: --out <dir> is required");
   std::vector<RunData> runs;
-  for (const auto& d : o.runs) runs.push_back(load_run(d));
+  std::vector<StoppedRun> stopped;
+  for (const auto& d : o.runs) {
+    if (!fs::exists(fs::path(d) / "summary.json") && fs::exists(fs::path(d) / "failure.json"))
+      stopped.push_back(load_stopped(d, run_label(d)));
+    else
+      runs.push_back(load_run(d));
+  }
   const fs::path out(o.out);
   fs::create_directories(out);
 
@@ -213,16 +275,36 @@ std::string write_report(const ReportOptions& o) {
 
     // Against the paper.
     std::ostringstream paper;
+    int compared = 0, within = 0;
+    double worst = 0.0;
+    std::string worst_what;
     for (const RunData* r : members)
       for (const Quantity& q : quantities()) {
         if (!r->reference.contains(q.key) || !r->reference[q.key].is_number()) continue;
         const double ref = r->reference[q.key].get<double>(), ours = q.ours(*r);
+        if (std::isfinite(ours) && ref != 0.0) {
+          const double rel = (ours - ref) / std::abs(ref);
+          ++compared;
+          within += std::abs(rel) <= kAgreement ? 1 : 0;
+          if (std::abs(rel) > std::abs(worst)) {
+            worst = rel;
+            worst_what = std::string(q.label) + " of " + r->label;
+          }
+        }
         paper << "| " << r->label << " | " << q.label << " | " << fmt(ref * q.scale) << " " << q.units << " ("
               << r->reference.value("source", "case file") << ") | " << fmt(ours * q.scale) << " " << q.units << " | "
               << pct_diff(ours, ref) << " |\n";
       }
+    std::string agreement;
+    if (compared > 0) {
+      char b[512];
+      std::snprintf(b, sizeof b, "%d of %d paper values are within %.0f%% of ours", within, compared, 100.0 * kAgreement);
+      agreement = b;
+      if (within < compared) agreement += "; we differ most in the " + worst_what + " (" + pct_diff(1.0 + worst, 1.0) + ")";
+      agreement += ".";
+    }
     if (!paper.str().empty())
-      md << "\n### Against the paper\n\n| run | quantity | paper | ours | difference |\n|---|---|---|---|---|\n"
+      md << "\n### Against the paper\n\n" << agreement << "\n\n| run | quantity | paper | ours | difference |\n|---|---|---|---|---|\n"
          << paper.str();
 
     // Orderings.
@@ -281,6 +363,7 @@ std::string write_report(const ReportOptions& o) {
         var << "| " << name << " | " << r.label << " | " << (setting.empty() ? "as shipped" : setting) << " | "
             << fmt(1e-6 * number_at(r.summary, {"peak", "q"})) << " | "
             << fmt(100.0 * number_at(r.summary, {"peak", "axial_strain_at_peak_q"})) << " | "
+            << fmt(1e-6 * r.platen_peak_q) << ", " << fmt(100.0 * r.platen_peak_strain) << " | "
             << (b ? fmt(b->at("angle_deg").get<double>()) + ", " + fmt(b->at("width_diameters").get<double>())
                   : std::string("none found"))
             << " | " << fmt(number_at(r.summary, {"wall_s"}), 4) << " |\n";
@@ -288,7 +371,8 @@ std::string write_report(const ReportOptions& o) {
     }
     if (!var.str().empty())
       md << "\n### Variants (one case, different settings)\n\n| case | run | setting | peak q (MPa) | at axial strain (%) "
-            "| band: angle (\u00b0), width (d) | wall (s) |\n|---|---|---|---|---|---|---|\n"
+            "| on the platens: peak q (MPa), at (%) | band: angle (\u00b0), width (d) | wall (s) |\n"
+            "|---|---|---|---|---|---|---|---|\n"
          << var.str();
 
     // Figures: the set's curves on shared axes, and each run's strips.
@@ -332,6 +416,15 @@ std::string write_report(const ReportOptions& o) {
       for (const auto& f : figs) md << " [" << f << "](" << link(out, r->dir / "figures" / f) << ")";
       md << "\n";
     }
+    md << "\n";
+  }
+  if (!stopped.empty()) {
+    md << "## Runs that stopped\n\nEach stopped with a diagnosis (`failure.json`) and wrote no summary; the peak is "
+          "the largest q of its partial series.\n\n| run | stopped at axial strain (%) | peak q so far (MPa), at (%) "
+          "| diagnosis |\n|---|---|---|---|\n";
+    for (const StoppedRun& r : stopped)
+      md << "| " << r.label << " | " << fmt(100.0 * r.last_strain) << " | " << fmt(1e-6 * r.peak_q) << ", "
+         << fmt(100.0 * r.peak_strain) << " | " << r.error << " |\n";
     md << "\n";
   }
   const fs::path file = out / "report.md";

@@ -14,6 +14,12 @@
 //              that differ and what they did to the peak, its strain and the band
 //   figures    q, stress ratio and volumetric strain of the set's runs on
 //              shared axes (<set>_<column>.png), and each run's strips
+//              (copied beside report.md)
+// Peaks are given twice: from the grains' average stress (summary.json)
+// and on the platens (series.csv: sigma_axial_platen -
+// sigma_lateral_boundary). A directory holding failure.json and no
+// summary.json is a run that stopped: listed at the end with its diagnosis
+// and the largest q of its partial series.
 //
 // [case.reference] keys the report reads (all optional; source is the
 // paper's figure or table, e.g. "003 Fig. 7"):
