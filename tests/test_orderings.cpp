@@ -22,7 +22,10 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -70,4 +73,62 @@ TEST(PaperOrderings, LargerRollingResistanceRaisesPeakStrainAtPeakAndDilatancy_0
   EXPECT_GT(high.peak_ratio, low.peak_ratio);
   EXPECT_GT(high.strain_at_peak, low.strain_at_peak);
   EXPECT_GT(high.max_dilation, low.max_dilation);
+}
+
+namespace {
+
+// 003's lattice at a size for CI: 16 discs in the long rows, 30 rows (465
+// discs, 16 x 25.6 cm), free rolling, to 3% axial strain (past the full
+// lattice's peak at 0.6%). The imperfect one has one region of porosity
+// 0.25 at the centre, 3 cm in radius (about 33 sites), read the shipped
+// way (shaken) or jammed.
+double peak_q_small_003(const std::string& file, const std::string& imperfection,
+                        const std::vector<std::string>& sets) {
+  std::string text;
+  {
+    std::ifstream f(std::string(SHEARBAND_SOURCE_DIR) + "/cases/seed003/" + file);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    text = ss.str();
+  }
+  // The shipped regions are sized for the full lattice: replace them.
+  const std::size_t a = text.find("[[specimen.imperfection]]");
+  if (a != std::string::npos) {
+    const std::size_t b = text.find("\n[", text.find("[[specimen.imperfection]]", a + 1) + 1);
+    text = text.substr(0, a) + imperfection + text.substr(b);
+  }
+  const fs::path out = fs::temp_directory_path() /
+                       ("shearband_test_orderings_003_" + std::to_string(::getpid()) + "_" + std::to_string(sets.size()));
+  fs::remove_all(out);
+  auto r = CaseReader::from_string(text, file);
+  for (const std::string& s :
+       {"specimen.long_row=16", "specimen.rows=30", "shear.axial_strain=0.03", "fields.strains=[0.01]",
+        "figures.names=[\"curves\"]", "fields.names=[\"effective_strain\"]"})
+    r.set(s);
+  for (const std::string& s : sets) r.set(s);
+  const nlohmann::json s = run_case(r, {out, true});
+  fs::remove_all(out);
+  return s.at("peak").at("q").get<double>();
+}
+
+}  // namespace
+
+// 003 §4.1: "the strength of the imperfect specimen is affected by the
+// imperfections; it declines to 5.1 MPa less than 5.7 MPa of the even
+// specimen". Both readings of the imperfect region must weaken the lattice.
+TEST(PaperOrderings, ImperfectionsWeakenTheHexagonalLattice_003) {
+  const char* sanitized = std::getenv("SHEARBAND_SANITIZED");
+  if (sanitized && std::string(sanitized) == "1")
+    GTEST_SKIP() << "three small-lattice runs: checked in the release build";
+  const std::string region = "[[specimen.imperfection]]\ncentre = [0.08, 0.1283]\nradius = 0.03\n";
+  const double perfect = peak_q_small_003("perfect_free_rolling.toml", "", {});
+  const double shaken = peak_q_small_003("imperfect_free_rolling.toml", region, {});
+  const double jammed = peak_q_small_003("imperfect_free_rolling.toml", region,
+                                         {"specimen.imperfection_packing=jammed",
+                                          "specimen.imperfection_growth_friction=5"});
+  RecordProperty("peak_q_perfect_Pa", std::to_string(perfect));
+  RecordProperty("peak_q_shaken_Pa", std::to_string(shaken));
+  RecordProperty("peak_q_jammed_Pa", std::to_string(jammed));
+  EXPECT_GT(perfect, shaken);
+  EXPECT_GT(perfect, jammed);
 }

@@ -9,7 +9,7 @@
 //   shearband converge <case.toml> --knob key=v1,v2,... --out <dir> [--set ...] [--reference v]
 //   shearband converge --scene two_disc_impact|rolling_disc
 //   shearband stability [--fast] [--out table.md]
-//   shearband report <run-dir> ... --out <dir> [--title t]
+//   shearband report <run-dir> ... --out <dir> [--title t] [--strips field ...]
 #include "cases/app/bench.h"
 #include "cases/app/compare_plot.h"
 #include "cases/app/converge.h"
@@ -128,6 +128,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   report->add_option("--out,-o", report_opts.out, "directory for report.md and the sets' figures")->required();
   report->add_option("--title", report_opts.title, "the report's title");
+  report->add_option("--strips", report_opts.strip_fields,
+                     "fields whose strips (<field>_strip.png) are copied beside report.md (default: effective_strain)");
 
   CLI11_PARSE(app, argc, argv);
 

@@ -401,7 +401,8 @@ std::string write_report(const ReportOptions& o) {
     // the report's folder stands on its own when the runs are gone; the
     // other figures are linked where they are.
     for (const RunData* r : members) {
-      for (const char* f : {"effective_strain_strip.png", "rotation_strip.png"}) {
+      for (const std::string& field : o.strip_fields) {
+        const std::string f = field + "_strip.png";
         const fs::path from = r->dir / "figures" / f;
         if (!fs::exists(from)) continue;
         const fs::path to = out / (r->label + "_" + f);
@@ -409,8 +410,12 @@ std::string write_report(const ReportOptions& o) {
         md << "![" << r->label << " " << f << "](" << link(out, to) << ")\n\n";
       }
       std::vector<std::string> figs;
-      for (const char* f : {"effective_strain_end.png", "rotation_end.png", "deformed_end.png"})
-        if (fs::exists(r->dir / "figures" / f)) figs.push_back(f);
+      for (const std::string f : {"effective_strain_end.png", "rotation_end.png", "deformed_end.png",
+                                  "effective_strain_strip.png", "rotation_strip.png"}) {
+        const bool copied = std::any_of(o.strip_fields.begin(), o.strip_fields.end(),
+                                        [&](const std::string& field) { return field + "_strip.png" == f; });
+        if (!copied && fs::exists(r->dir / "figures" / f)) figs.push_back(f);
+      }
       if (figs.empty()) continue;
       md << "- " << r->label << ":";
       for (const auto& f : figs) md << " [" << f << "](" << link(out, r->dir / "figures" / f) << ")";

@@ -14,7 +14,7 @@
 //              that differ and what they did to the peak, its strain and the band
 //   figures    q, stress ratio and volumetric strain of the set's runs on
 //              shared axes (<set>_<column>.png), and each run's strips
-//              (copied beside report.md)
+//              (ReportOptions::strip_fields, copied beside report.md)
 // Peaks are given twice: from the grains' average stress (summary.json)
 // and on the platens (series.csv: sigma_axial_platen -
 // sigma_lateral_boundary). A directory holding failure.json and no
@@ -42,6 +42,9 @@ struct ReportOptions {
   std::vector<std::string> runs;  // output directories of finished runs
   std::string out;                // directory for report.md and the set figures
   std::string title = "shearband: the papers' biaxial studies reproduced";
+  // Fields whose strip figure (<run>/figures/<field>_strip.png) is copied
+  // beside report.md; the other figures are linked where they are.
+  std::vector<std::string> strip_fields = {"effective_strain"};
 };
 
 // Throws CaseError naming the run when its summary.json is missing or not a
