@@ -2,11 +2,11 @@
 #include "core/energy_ledger.h"
 #include "core/rolling_laws.h"
 #include "core/world.h"
+#include "sheared_box.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <tuple>
 #include <vector>
 
@@ -64,41 +64,11 @@ TEST(Energy, ElasticFrictionlessUndampedChainClosesToRoundOff) {
 // damping and dashpots: contacts form, slide and break, and the balance
 // stays within 1% of the input work.
 TEST(Energy, ShearedAssemblyWithDissipationClosesWithinOnePercent) {
-  WorldSettings s;
-  s.local_damping = 0.3;
-  s.dt_safety = 0.3;
-  World w(s);
-  std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double L = 0.03;
-  for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 12; ++j) {
-      DiscDef d;
-      d.radius = 1.0e-3 + 0.25e-3 * u(rng);
-      d.position = Vec2((i + 0.5) * L / 12, (j + 0.5) * L / 12);
-      w.add_disc(d);
-    }
-  const Index bottom = w.add_wall({Vec2(-0.01, 0), Vec2(L + 0.01, 0), Vec2(0, 0), 0});
-  const Index top = w.add_wall({Vec2(-0.01, L), Vec2(L + 0.01, L), Vec2(0, 0), 0});
-  const Index left = w.add_wall({Vec2(0, -0.01), Vec2(0, L + 0.01), Vec2(0, 0), 0});
-  const Index right = w.add_wall({Vec2(L, -0.01), Vec2(L, L + 0.01), Vec2(0, 0), 0});
   RRLinearLaw::Params p;
   p.normal = {1e6, 0.1, 0.0, true};
   p.tangential = {1e6, 0.1, 0.0, 0.5};
   p.rolling = {0.0, 1.0, 1e6, 0.2, 1.0, 0.1};
-  w.set_law(LawTable<RRLinearLaw>(1, p));
-  (void)bottom;
-  w.track_work(true);
-  EnergyLedger ledger;
-  // Compress from the top and the right, then shear: top down, right out.
-  for (int i = 0; i < 60000; ++i) {
-    const bool shear = i > 30000;
-    w.walls().vel[top] = Vec2(shear ? 0.001 : 0.0, -0.002);
-    w.walls().vel[right] = Vec2(shear ? 0.001 : -0.002, 0.0);
-    w.walls().vel[left] = Vec2(0.0, 0.0);
-    w.step();
-    ledger.add(w.step_work());
-  }
+  const EnergyLedger ledger = test::run_sheared_box<RRLinearLaw>(p, [](World&) {});
   EXPECT_GT(ledger.W_boundary, 0.0);
   EXPECT_GT(ledger.D_slip, 0.0);
   EXPECT_GT(ledger.D_roll, 0.0);

@@ -10,11 +10,11 @@
 #include "core/energy_ledger.h"
 #include "core/rolling_laws.h"
 #include "core/world.h"
+#include "sheared_box.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <string>
 #include <variant>
 
@@ -214,45 +214,17 @@ TEST(RollingFrictionLiteral, InPureRollingTheLiteralForceDoesNoWork) {
 // dissipation on (friction, f_r and the rolling moment with their
 // dashpots, local damping): contacts form, slide and break, and the
 // ledger's budget closes within 1% of the input work.
-// (The layout of Energy.ShearedAssemblyWithDissipationClosesWithinOnePercent.)
+// (tests/sheared_box.h, as Energy.ShearedAssemblyWithDissipationClosesWithinOnePercent.)
 TEST(RollingFrictionLiteral, TheBudgetClosesWithinOnePercentOnAShearedAssembly) {
-  WorldSettings s;
-  s.local_damping = 0.3;
-  s.dt_safety = 0.3;
-  World w(s);
-  std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double L = 0.03;  // m
-  for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 12; ++j) {
-      DiscDef d;
-      d.radius = 1.0e-3 + 0.25e-3 * u(rng);
-      d.position = Vec2((i + 0.5) * L / 12, (j + 0.5) * L / 12);
-      w.add_disc(d);
-    }
-  w.add_wall({Vec2(-0.01, 0), Vec2(L + 0.01, 0), Vec2(0, 0), 0});
-  const Index top = w.add_wall({Vec2(-0.01, L), Vec2(L + 0.01, L), Vec2(0, 0), 0});
-  const Index left = w.add_wall({Vec2(0, -0.01), Vec2(0, L + 0.01), Vec2(0, 0), 0});
-  const Index right = w.add_wall({Vec2(L, -0.01), Vec2(L, L + 0.01), Vec2(0, 0), 0});
   RollingFrictionLaw::Params p;
   p.normal = {1e6, 0.1, 0.0, true};
   p.tangential = {1e6, 0.1, 0.0, 0.5};
   // k_r a tenth of k_s, c_r about 5% of its critical value on these 8 g
   // discs, a rolling moment of k_s r^2 / 5 with a light dashpot.
   p.rolling = {1e5, 2.0, 0.1, 0.2, 3e-6, 0.1, true};
-  w.set_law(LawTable<RollingFrictionLaw>(1, p));
-  w.track_work(true);
-  EnergyLedger ledger;
   double roll_abs = 0.0;  // J, the rolling terms' size, whatever their sign
-  for (int i = 0; i < 60000; ++i) {
-    const bool shear = i > 30000;
-    w.walls().vel[top] = Vec2(shear ? 0.001 : 0.0, -0.002);
-    w.walls().vel[right] = Vec2(shear ? 0.001 : -0.002, 0.0);
-    w.walls().vel[left] = Vec2(0.0, 0.0);
-    w.step();
-    ledger.add(w.step_work());
-    roll_abs += std::fabs(w.step_work().roll);
-  }
+  const EnergyLedger ledger = test::run_sheared_box<RollingFrictionLaw>(
+      p, [&](World& w) { roll_abs += std::fabs(w.step_work().roll); });
   EXPECT_GT(ledger.W_boundary, 0.0);
   EXPECT_GT(ledger.D_slip, 0.0);
   EXPECT_GT(ledger.D_damp, 0.0);

@@ -1,0 +1,28 @@
+#!/bin/sh
+# Runs every run of cases/report/runs.txt that has no summary.json yet into
+# $OUT (default out/report_runs), two at a time, then writes the report to
+# cases/report/. About 4 hours on two cores (the no-rolling and rolling-
+# resistance-2 cases run at a step 15-21 times smaller than free rolling).
+set -eu
+cd "$(dirname "$0")/../.."
+OUT=${OUT:-out/report_runs}
+BIN=./build/release/cases/shearband
+mkdir -p "$OUT"
+run_one() {
+  name=$1 case=$2 args=$3
+  [ -f "$OUT/$name/summary.json" ] && return 0
+  # A run that stops writes failure.json: the report lists it with its diagnosis.
+  # shellcheck disable=SC2086
+  $BIN run "$case" --out "$OUT/$name" --quiet $args > "$OUT/$name.log" 2>&1 || true
+}
+grep -v '^#' cases/report/runs.txt | grep -v '^$' > "$OUT/list"
+i=0
+while IFS='|' read -r name case args; do
+  run_one "$name" "$case" "$args" &
+  i=$((i + 1))
+  [ $((i % 2)) -eq 0 ] && wait
+done < "$OUT/list"
+wait
+dirs=$(cut -d'|' -f1 "$OUT/list" | sed "s|^|$OUT/|")
+# shellcheck disable=SC2086
+$BIN report $dirs --out cases/report --title "shearband: the seed papers' biaxial studies, run on two cores"
