@@ -1,5 +1,6 @@
-// The orderings a paper states, checked on a case small enough for CI
-// (issue 13, deliverable 6). 001 §4.1, Fig. 4: "raising the eta value
+// The orderings a paper states, checked on cases small enough for CI
+// (issue 13, deliverable 6): 001's on the quick case, 003's on a small
+// lattice, 000's on 300 grains. 001 §4.1, Fig. 4: "raising the eta value
 // results in an obvious increase of the peak stress ratio of the disc
 // samples", with "increasing dilatancy", and the axial strain at the peak
 // "also increases with the increasing eta value for disc samples". The
@@ -131,4 +132,57 @@ TEST(PaperOrderings, ImperfectionsWeakenTheHexagonalLattice_003) {
   RecordProperty("peak_q_jammed_Pa", std::to_string(jammed));
   EXPECT_GT(perfect, shaken);
   EXPECT_GT(perfect, jammed);
+}
+
+namespace {
+
+struct Contacts000 {
+  double peak_q = 0.0;                // Pa
+  double rolling_per_sliding = 0.0;   // -, mean n_rolling / n_sliding over the records to 3%
+};
+
+// 000's 2D analogue at 300 grains (the shipped 2,000 in a box scaled by
+// sqrt(300/2000)), to 3% axial strain.
+Contacts000 run_small_000(const std::string& file) {
+  const fs::path out = fs::temp_directory_path() / ("shearband_test_orderings_000_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  auto r = CaseReader::from_file(std::string(SHEARBAND_SOURCE_DIR) + "/cases/seed000/" + file);
+  for (const std::string& s : {"specimen.count=300", "specimen.width=0.01906", "specimen.height=0.03811",
+                               "shear.axial_strain=0.03", "fields.strains=[0.01]", "figures.names=[\"curves\"]"})
+    r.set(s);
+  const nlohmann::json s = run_case(r, {out, true});
+  const CsvTable t = read_csv(out / "series.csv");
+  fs::remove_all(out);
+  Contacts000 c;
+  c.peak_q = s.at("peak").at("q").get<double>();
+  const auto nr = t.column("n_rolling"), ns = t.column("n_sliding");
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < nr.size(); ++i)
+    if (ns[i] > 0.0) {
+      sum += nr[i] / ns[i];
+      ++n;
+    }
+  c.rolling_per_sliding = n > 0 ? sum / n : 0.0;
+  return c;
+}
+
+}  // namespace
+
+// 000 (abstract, conclusion): rolling "is likely responsible for reducing
+// the strength"; the moment transfer law attenuates rotation and raises
+// the strength (Fig. 4); rolling contacts outnumber sliding ones, the more
+// so without the law (Fig. 6).
+TEST(PaperOrderings, TheMomentTransferLawRaisesStrengthAndCutsRolling_000) {
+  const char* sanitized = std::getenv("SHEARBAND_SANITIZED");
+  if (sanitized && std::string(sanitized) == "1")
+    GTEST_SKIP() << "two small runs: checked in the release build";
+  const Contacts000 free = run_small_000("free_rolling.toml"), mtl = run_small_000("mtl_strong.toml");
+  RecordProperty("peak_q_free_Pa", std::to_string(free.peak_q));
+  RecordProperty("peak_q_mtl_Pa", std::to_string(mtl.peak_q));
+  RecordProperty("rolling_per_sliding_free", std::to_string(free.rolling_per_sliding));
+  RecordProperty("rolling_per_sliding_mtl", std::to_string(mtl.rolling_per_sliding));
+  EXPECT_GT(mtl.peak_q, free.peak_q);
+  EXPECT_GT(free.rolling_per_sliding, 1.0);
+  EXPECT_GT(free.rolling_per_sliding, mtl.rolling_per_sliding);
 }
