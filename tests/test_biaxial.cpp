@@ -346,3 +346,55 @@ TEST(Biaxial, ARunOutsideTheQuasiStaticRangeSaysSo) {
     }
   }
 }
+
+// preparation.rolling = "free": the grains prepare without rolling
+// resistance (the grain-grain rolling part at its defaults, which resist
+// nothing), the shearing law untouched; other pairs keep theirs.
+TEST(BiaxialPreparation, FreeRollingClearsOnlyTheGrainPairsRollingPart) {
+  const std::string text =
+      "[contact]\nlaw = \"rrlinear\"\nkn = 1e7\nks = 1e7\nfriction = 0.5\nmu_r = 0.5\nrolling_arm = 0.05\n";
+  auto r = CaseReader::from_string(text, "t.toml");
+  const AnyLawTable law = read_contact(r);
+  const AnyLawTable prep = with_free_grain_rolling(law);
+  const auto& a = std::get<LawTable<RRLinearLaw>>(law);
+  const auto& b = std::get<LawTable<RRLinearLaw>>(prep);
+  EXPECT_EQ(a.at(kGrain, kGrain).rolling.mu_r, 0.5);
+  EXPECT_EQ(b.at(kGrain, kGrain).rolling.mu_r, 0.0);
+  EXPECT_EQ(b.at(kGrain, kGrain).rolling.kr, 0.0);
+  EXPECT_EQ(b.at(kGrain, kGrain).tangential.mu, 0.5);  // only the rolling part
+  EXPECT_EQ(b.at(kGrain, kWall).rolling.mu_r, a.at(kGrain, kWall).rolling.mu_r);
+}
+
+TEST(BiaxialPreparation, RollingKeyIsReadAndChecked) {
+  const std::string path = std::string(SHEARBAND_SOURCE_DIR) + "/cases/quick/biaxial_membrane.toml";
+  {
+    auto r = CaseReader::from_file(path);
+    const BiaxialCase c = load_biaxial(r, read_case_info(r, {"biaxial"}));
+    EXPECT_FALSE(c.prep.free_rolling);
+  }
+  {
+    std::string text;
+    {
+      std::ifstream f(path);
+      std::stringstream ss;
+      ss << f.rdbuf();
+      text = ss.str();
+    }
+    const std::size_t at = text.find("[preparation]\n");
+    ASSERT_NE(at, std::string::npos);
+    auto with = [&](const std::string& v) {
+      std::string t = text;
+      t.insert(at + 14, "rolling = " + v + "\n");
+      return CaseReader::from_string(t, "quick.toml");
+    };
+    auto ok = with("\"free\"");
+    EXPECT_TRUE(load_biaxial(ok, read_case_info(ok, {"biaxial"})).prep.free_rolling);
+    auto bad = with("\"none\"");
+    try {
+      load_biaxial(bad, read_case_info(bad, {"biaxial"}));
+      FAIL() << "expected a CaseError";
+    } catch (const CaseError& e) {
+      EXPECT_NE(std::string(e.what()).find("preparation.rolling"), std::string::npos) << e.what();
+    }
+  }
+}

@@ -22,6 +22,18 @@ AnyLawTable with_grain_friction(const AnyLawTable& law, double mu) {
   return out;
 }
 
+AnyLawTable with_free_grain_rolling(const AnyLawTable& law) {
+  AnyLawTable out = law;
+  std::visit(
+      [](auto& t) {
+        auto p = t.at(kGrain, kGrain);
+        p.rolling = decltype(p.rolling){};
+        t.set(kGrain, kGrain, p);
+      },
+      out);
+  return out;
+}
+
 namespace {
 
 void read_random(CaseReader& r, BiaxialCase& c) {
@@ -121,6 +133,7 @@ BiaxialCase load_biaxial(CaseReader& r, CaseInfo info) {
 
   c.prep.expansion_steps = static_cast<int>(r.integer("preparation.expansion_steps", 2000, 0, 100'000'000));
   c.prep.friction = r.number("preparation.friction", -1.0, Range::at_least(-1.0), "grain friction; -1 = shearing value");
+  c.prep.free_rolling = r.choice("preparation.rolling", "case", {"case", "free"}) == "free";
   c.prep.local_damping =
       r.number("preparation.local_damping", -1.0, {-1.0, 1.0, false, true}, "PFC alpha while preparing; -1 = world's");
   c.prep.tolerance = r.number("preparation.tolerance", 0.01, {0.0, 1.0, true, true}, "relative stress error");

@@ -62,6 +62,8 @@ enum class ShearMode { kDrained, kConstantVolume };
 struct PreparationSpec {
   int expansion_steps = 2000;      // steps of radius growth (random specimens)
   double friction = -1.0;          // grain-grain friction while preparing; < 0: the shearing value
+  bool free_rolling = false;       // true: no rolling resistance between grains while preparing (every specimen
+                                   // of a mu_r series is then the same packing; 004 prepares before it shears)
   double local_damping = -1.0;     // local damping while preparing; < 0: world.local_damping
   double tolerance = 0.01;         // |stress - target| / target on every boundary to finish
   double unbalanced = 0.01;        // unbalanced-force ratio to finish
@@ -104,5 +106,10 @@ BiaxialCase load_biaxial(CaseReader& r, CaseInfo info);
 
 // A copy of the law with the grain-grain friction set to mu.
 AnyLawTable with_grain_friction(const AnyLawTable& law, double mu);
+// A copy of the law whose grain-grain rolling part has its default
+// parameters: every rolling law's defaults carry no rolling resistance (a
+// zero limit or zero stiffnesses: core/rolling_laws.h), so the grains roll
+// freely.
+AnyLawTable with_free_grain_rolling(const AnyLawTable& law);
 
 }  // namespace sb::cases

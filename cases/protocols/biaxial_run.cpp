@@ -89,7 +89,8 @@ BiaxialRun::BiaxialRun(const BiaxialCase& c, const RunOptions& opts)
 }
 
 AnyLawTable BiaxialRun::prep_friction_law() const {
-  return c_.prep.friction >= 0.0 ? with_grain_friction(c_.law, c_.prep.friction) : c_.law;
+  const AnyLawTable law = c_.prep.friction >= 0.0 ? with_grain_friction(c_.law, c_.prep.friction) : c_.law;
+  return c_.prep.free_rolling ? with_free_grain_rolling(law) : law;
 }
 
 double BiaxialRun::wall_time() const {
