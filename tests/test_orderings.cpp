@@ -1,6 +1,6 @@
 // The orderings a paper states, checked on cases small enough for CI
 // (issue 13, deliverable 6): 001's on the quick case, 003's on a small
-// lattice, 000's on 300 grains. 001 §4.1, Fig. 4: "raising the eta value
+// lattice, 000's and 004's on 300 grains. 001 §4.1, Fig. 4: "raising the eta value
 // results in an obvious increase of the peak stress ratio of the disc
 // samples", with "increasing dilatancy", and the axial strain at the peak
 // "also increases with the increasing eta value for disc samples". The
@@ -185,4 +185,35 @@ TEST(PaperOrderings, TheMomentTransferLawRaisesStrengthAndCutsRolling_000) {
   EXPECT_GT(mtl.peak_q, free.peak_q);
   EXPECT_GT(free.rolling_per_sliding, 1.0);
   EXPECT_GT(free.rolling_per_sliding, mtl.rolling_per_sliding);
+}
+
+namespace {
+
+// 004's 2D analogue at 300 grains (the shipped 2,000 in a box scaled by
+// sqrt(300/2000)), constant volume, to 5% axial strain.
+double peak_q_small_004(const std::string& file) {
+  const fs::path out = fs::temp_directory_path() / ("shearband_test_orderings_004_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  auto r = CaseReader::from_file(std::string(SHEARBAND_SOURCE_DIR) + "/cases/seed004/" + file);
+  for (const std::string& s : {"specimen.count=300", "specimen.width=0.0141", "specimen.height=0.0141",
+                               "shear.axial_strain=0.05", "fields.strains=[0.01]", "figures.names=[\"curves\"]"})
+    r.set(s);
+  const nlohmann::json s = run_case(r, {out, true});
+  fs::remove_all(out);
+  return s.at("peak").at("q").get<double>();
+}
+
+}  // namespace
+
+// 004 Fig. 2: "The shear strength of a sample increases steadily with the
+// increase of mu_r" (constant volume; the specimens prepared alike,
+// preparation.rolling = "free").
+TEST(PaperOrderings, RollingResistanceRaisesTheUndrainedStrength_004) {
+  const char* sanitized = std::getenv("SHEARBAND_SANITIZED");
+  if (sanitized && std::string(sanitized) == "1")
+    GTEST_SKIP() << "two small runs: checked in the release build";
+  const double ur0 = peak_q_small_004("UR0.toml"), ur5 = peak_q_small_004("UR5.toml");
+  RecordProperty("peak_q_UR0_Pa", std::to_string(ur0));
+  RecordProperty("peak_q_UR5_Pa", std::to_string(ur5));
+  EXPECT_GT(ur5, ur0);
 }
