@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   report->add_option("--out,-o", report_opts.out, "directory for report.md and the sets' figures")->required();
   report->add_option("--title", report_opts.title, "the report's title");
   report->add_option("--strips", report_opts.strip_fields,
-                     "fields whose strips (<field>_strip.png) are copied beside report.md (default: effective_strain)");
+                     "fields whose strips (<field>_strip.png) are copied beside report.md (default: effective_strain; none: no copies)");
 
   CLI11_PARSE(app, argc, argv);
 

@@ -213,7 +213,9 @@ StoppedRun load_stopped(const fs::path& dir, const std::string& label) {
 }
 
 std::string link(const fs::path& from_dir, const fs::path& file) {
-  return fs::relative(fs::absolute(file), fs::absolute(from_dir)).generic_string();
+  // Lexically, not through symbolic links: a runs folder linked into the
+  // checkout is linked to as the reader sees it.
+  return fs::absolute(file).lexically_normal().lexically_relative(fs::absolute(from_dir).lexically_normal()).generic_string();
 }
 
 void runs_table(std::ostream& md, const std::vector<const RunData*>& runs) {
@@ -402,6 +404,7 @@ std::string write_report(const ReportOptions& o) {
     // other figures are linked where they are.
     for (const RunData* r : members) {
       for (const std::string& field : o.strip_fields) {
+        if (field == "none") continue;
         const std::string f = field + "_strip.png";
         const fs::path from = r->dir / "figures" / f;
         if (!fs::exists(from)) continue;

@@ -43,7 +43,8 @@ struct ReportOptions {
   std::string out;                // directory for report.md and the set figures
   std::string title = "shearband: the papers' biaxial studies reproduced";
   // Fields whose strip figure (<run>/figures/<field>_strip.png) is copied
-  // beside report.md; the other figures are linked where they are.
+  // beside report.md ("none": no field); the other figures are linked
+  // where they are.
   std::vector<std::string> strip_fields = {"effective_strain"};
 };
 

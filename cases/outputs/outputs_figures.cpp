@@ -349,7 +349,9 @@ std::vector<sr::BandLine> band_lines(const nlohmann::json& e) {
   return lines;
 }
 
-const char* kNoNeighbours = "no value (no neighbours at the start of shearing)";
+// The legend entry of the grey discs: grains with no neighbours at the
+// start of shearing have no strain (short enough for a 240 px figure).
+const char* kNoNeighbours = "no neighbours";
 
 sr::Plot draw_particle_field(const fs::path& out, const nlohmann::json& e) {
   const Geometry g = load_geometry(out, e.at("inputs"));

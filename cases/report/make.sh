@@ -10,7 +10,7 @@ BIN=./build/release/cases/shearband
 mkdir -p "$OUT"
 run_one() {
   name=$1 case=$2 args=$3
-  [ -f "$OUT/$name/summary.json" ] && return 0
+  [ -f "$OUT/$name/summary.json" ] || [ -f "$OUT/$name/failure.json" ] && return 0
   # A run that stops writes failure.json: the report lists it with its diagnosis.
   # shellcheck disable=SC2086
   $BIN run "$case" --out "$OUT/$name" --quiet $args > "$OUT/$name.log" 2>&1 || true
@@ -24,5 +24,12 @@ while IFS='|' read -r name case args; do
 done < "$OUT/list"
 wait
 dirs=$(cut -d'|' -f1 "$OUT/list" | sed "s|^|$OUT/|")
+# The report links each run's figures where they are ($OUT); the strips of
+# the cases as shipped (no --set but a shorter strain) are kept beside it, in strips/.
 # shellcheck disable=SC2086
-$BIN report $dirs --out cases/report --title "shearband: the seed papers' biaxial studies, run on two cores"
+$BIN report $dirs --out cases/report --strips none --title "shearband: the seed papers' biaxial studies, run on two cores"
+mkdir -p cases/report/strips
+grep -E '[|]$|[|]--set shear.axial_strain=[0-9.]*$' "$OUT/list" | cut -d'|' -f1 | while read -r name; do
+  f="$OUT/$name/figures/effective_strain_strip.png"
+  [ -f "$f" ] && cp "$f" "cases/report/strips/${name}_effective_strain.png"
+done
