@@ -85,11 +85,35 @@ TEST(Report, PaperDifferencesAndOrderingsFromTheSummaries) {
             std::string::npos)
       << md;
   EXPECT_NE(md.find("1 of 2 reproduced"), std::string::npos) << md;
-  EXPECT_NE(md.find("| set_a peaks higher (q) than set_b | 6e+06 against 4e+06 | yes |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| set_a dilates more than set_b | 0.01 against 0.02 | **no** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| set_a peaks higher (q) than set_b (run_a, run_b) | 6e+06 against 4e+06 | yes |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| set_a dilates more than set_b (run_a, run_b) | 0.01 against 0.02 | **no** |"), std::string::npos) << md;
   EXPECT_NE(md.find("| set_a peaks higher (q) than set_c | not run |"), std::string::npos) << md;
   // No band was measured in these runs: the runs table says so.
   EXPECT_NE(md.find("not measured"), std::string::npos);
+  fs::remove_all(root);
+}
+
+// Two cases each run at two frictions: each run of a is held against the
+// run of b at its own friction, not against b's first run.
+TEST(Report, OrderingsCompareRunsMadeAtTheSameSettings) {
+  const fs::path root = scratch("pairs");
+  const json ref = {{"peak_q_above", {"set_b"}}};
+  write_run(root / "a05", "set_a", 5e6, 0.02, -0.01, ref, 0.5);
+  write_run(root / "a03", "set_a", 3e6, 0.02, -0.01, ref, 0.3);
+  write_run(root / "b05", "set_b", 4e6, 0.02, -0.01, json::object(), 0.5);
+  write_run(root / "b03", "set_b", 3.5e6, 0.02, -0.01, json::object(), 0.3);
+  ReportOptions o;
+  o.runs = {(root / "a05").string(), (root / "a03").string(), (root / "b05").string(), (root / "b03").string()};
+  o.out = (root / "report").string();
+  const std::string md = slurp(write_report(o));
+  // 5 > 4 at friction 0.5: yes; 3 < 3.5 at 0.3: no (against b05 it would be 3 < 4).
+  EXPECT_NE(md.find("| set_a peaks higher (q) than set_b (a05, b05) | 5e+06 against 4e+06 | yes |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| set_a peaks higher (q) than set_b (a03, b03) | 3e+06 against 3.5e+06 | **no** |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("(a03, b05)"), std::string::npos);
+  EXPECT_NE(md.find("1 of 2 reproduced"), std::string::npos);
   fs::remove_all(root);
 }
 

@@ -218,6 +218,63 @@ std::string link(const fs::path& from_dir, const fs::path& file) {
   return fs::absolute(file).lexically_normal().lexically_relative(fs::absolute(from_dir).lexically_normal()).generic_string();
 }
 
+// The settings of a run that can differ between runs of one case: every
+// echoed key but the case's own description and references, its outputs
+// and its final strain (a shorter run shares the peak of a longer one).
+bool is_setting(const std::string& key) {
+  for (const char* prefix : {"case.", "fields.", "figures.", "shear.axial_strain"})
+    if (key.rfind(prefix, 0) == 0) return false;
+  return true;
+}
+
+std::map<std::string, std::string> settings_of(const RunData& r) {
+  std::map<std::string, std::string> all, out;
+  flatten(r.summary["case"], "", all);
+  for (const auto& [k, v] : all)
+    if (is_setting(k)) out[k] = v;
+  return out;
+}
+
+// The keys whose values differ between the runs of one case.
+std::set<std::string> variant_keys(const std::vector<const RunData*>& group) {
+  std::vector<std::map<std::string, std::string>> flat;
+  for (const RunData* g : group) flat.push_back(settings_of(*g));
+  std::set<std::string> keys;
+  for (const auto& f : flat)
+    for (const auto& [k, v] : f)
+      for (const auto& g : flat)
+        if (!g.count(k) || g.at(k) != v) keys.insert(k);
+  return keys;
+}
+
+bool is_first_of_its_case(const RunData& r, const std::map<std::string, std::vector<const RunData*>>& by_name) {
+  return by_name.at(r.name).front() == &r;
+}
+
+// The run of `others` (another case) made at r's settings: equal values on
+// every key that varies within either case's runs (a key absent from a
+// run's echo is its default). Null when there is none.
+const RunData* same_settings(const RunData& r, const std::vector<const RunData*>& mine,
+                             const std::vector<const RunData*>& others) {
+  std::set<std::string> keys = variant_keys(mine);
+  for (const auto& k : variant_keys(others)) keys.insert(k);
+  const auto a = settings_of(r);
+  for (const RunData* o : others) {
+    const auto b = settings_of(*o);
+    bool same = true;
+    for (const auto& k : keys) {
+      const auto ia = a.find(k), ib = b.find(k);
+      const std::string va = ia == a.end() ? "(default)" : ia->second, vb = ib == b.end() ? "(default)" : ib->second;
+      if (va != vb) {
+        same = false;
+        break;
+      }
+    }
+    if (same) return o;
+  }
+  return nullptr;
+}
+
 void runs_table(std::ostream& md, const std::vector<const RunData*>& runs) {
   md << "| run | case | I | wall (s) | peak q (MPa) | at axial strain (%) | on the platens: peak q (MPa), at (%) | peak t/s "
         "| residual t/s | band: angle (\u00b0), width (d) | onset (%) | quasi-static |\n"
@@ -309,7 +366,9 @@ std::string write_report(const ReportOptions& o) {
       md << "\n### Against the paper\n\n" << agreement << "\n\n| run | quantity | paper | ours | difference |\n|---|---|---|---|---|\n"
          << paper.str();
 
-    // Orderings.
+    // Orderings, between runs of the two cases made at the same settings
+    // (same_settings): a variant of one case is compared with the same
+    // variant of the other, never with the other's shipped run.
     std::ostringstream ord;
     int reproduced = 0, stated = 0;
     for (const RunData* r : members)
@@ -321,10 +380,12 @@ std::string write_report(const ReportOptions& o) {
           std::snprintf(text, sizeof text, k.statement, r->name.c_str(), name.c_str());
           const auto it = by_name.find(name);
           if (it == by_name.end()) {
-            ord << "| " << text << " | not run | \u2013 |\n";
+            if (variant_keys(by_name.at(r->name)).empty() || is_first_of_its_case(*r, by_name))
+              ord << "| " << text << " | not run | \u2013 |\n";
             continue;
           }
-          const RunData* b = it->second.front();  // the first run of that case given
+          const RunData* b = same_settings(*r, by_name.at(r->name), it->second);
+          if (!b) continue;  // the other case was not run at this run's settings
           const double va = k.value(*r), vb = k.value(*b);
           std::string verdict = "\u2013";
           if (std::isfinite(va) && std::isfinite(vb)) {
@@ -336,7 +397,8 @@ std::string write_report(const ReportOptions& o) {
             verdict = "**no** (no onset)";
             ++stated;
           }
-          ord << "| " << text << " | " << fmt(va) << " against " << fmt(vb) << " | " << verdict << " |\n";
+          ord << "| " << text << " (" << r->label << ", " << b->label << ") | " << fmt(va) << " against " << fmt(vb)
+              << " | " << verdict << " |\n";
         }
       }
     if (!ord.str().empty())
@@ -357,7 +419,7 @@ std::string write_report(const ReportOptions& o) {
       for (std::size_t i = 0; i < group.size(); ++i) {
         std::string setting;
         for (const auto& k : keys) {
-          if (k == "case.reference.source" || k.rfind("fields.", 0) == 0 || k.rfind("figures.", 0) == 0) continue;
+          if (k.rfind("case.", 0) == 0 || k.rfind("fields.", 0) == 0 || k.rfind("figures.", 0) == 0) continue;
           setting += (setting.empty() ? "" : ", ") + k + " = " + (flat[i].count(k) ? flat[i].at(k) : "(default)");
         }
         const RunData& r = *group[i];
