@@ -117,6 +117,28 @@ TEST(Report, OrderingsCompareRunsMadeAtTheSameSettings) {
   fs::remove_all(root);
 }
 
+// One run of each case, at different loading rates: not a pair.
+TEST(Report, RunsAtDifferentRatesAreNotCompared) {
+  const fs::path root = scratch("rates");
+  const json ref = {{"peak_q_above", {"set_b"}}};
+  write_run(root / "a", "set_a", 5e6, 0.02, -0.01, ref);
+  write_run(root / "b", "set_b", 4e6, 0.02, -0.01, json::object());
+  // b at a tenfold inertial number (write_run echoes none for a).
+  json s;
+  {
+    std::ifstream f(root / "b" / "summary.json");
+    s = json::parse(f);
+  }
+  s["case"]["shear"] = {{"inertial_number", 1e-2}};
+  std::ofstream(root / "b" / "summary.json") << s.dump(2);
+  ReportOptions o;
+  o.runs = {(root / "a").string(), (root / "b").string()};
+  o.out = (root / "report").string();
+  const std::string md = slurp(write_report(o));
+  EXPECT_EQ(md.find("peaks higher (q) than set_b (a, b)"), std::string::npos) << md;
+  fs::remove_all(root);
+}
+
 TEST(Report, VariantsNameTheKeyThatDiffers) {
   const fs::path root = scratch("variants");
   write_run(root / "mu05", "set_x", 5e6, 0.02, -0.01, json::object(), 0.5);

@@ -252,11 +252,14 @@ bool is_first_of_its_case(const RunData& r, const std::map<std::string, std::vec
 }
 
 // The run of `others` (another case) made at r's settings: equal values on
-// every key that varies within either case's runs (a key absent from a
-// run's echo is its default). Null when there is none.
+// the loading rate and on every key that varies within either case's runs
+// (a key absent from a run's echo is its default). Null when there is none.
 const RunData* same_settings(const RunData& r, const std::vector<const RunData*>& mine,
                              const std::vector<const RunData*>& others) {
-  std::set<std::string> keys = variant_keys(mine);
+  // The loading rate always: a case run once at one rate and another run
+  // once at another are not a pair.
+  std::set<std::string> keys = {"shear.inertial_number", "shear.strain_rate"};
+  for (const auto& k : variant_keys(mine)) keys.insert(k);
   for (const auto& k : variant_keys(others)) keys.insert(k);
   const auto a = settings_of(r);
   for (const RunData* o : others) {
