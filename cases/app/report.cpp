@@ -44,6 +44,9 @@ struct RunData {
   // sigma_axial_platen - sigma_lateral_boundary, its largest record (Pa)
   // and where (-).
   double platen_peak_q = kNaN, platen_peak_strain = kNaN;
+  // The echoed case keys that can differ between runs of one case (all but
+  // the case's own description and references and its outputs), as text.
+  std::map<std::string, std::string> settings;
 };
 
 // A run that stopped (failure.json, no summary.json): its diagnosis and
@@ -177,6 +180,10 @@ RunData load_run(const fs::path& dir) {
   r.name = r.summary["case"]["case"].value("name", r.label);
   r.set = r.name.substr(0, r.name.find('_'));
   r.reference = r.summary["case"]["case"].value("reference", json::object());
+  std::map<std::string, std::string> echo;
+  flatten(r.summary["case"], "", echo);
+  for (const auto& [k, v] : echo)
+    if (k.rfind("case.", 0) != 0 && k.rfind("fields.", 0) != 0 && k.rfind("figures.", 0) != 0) r.settings[k] = v;
   const fs::path series = dir / "series.csv";
   if (fs::exists(series)) {
     const CsvTable t = read_csv(series);
@@ -218,37 +225,23 @@ std::string link(const fs::path& from_dir, const fs::path& file) {
   return fs::absolute(file).lexically_normal().lexically_relative(fs::absolute(from_dir).lexically_normal()).generic_string();
 }
 
-// The settings of a run that can differ between runs of one case: every
-// echoed key but the case's own description and references, its outputs
-// and its final strain (a shorter run shares the peak of a longer one).
-bool is_setting(const std::string& key) {
-  for (const char* prefix : {"case.", "fields.", "figures.", "shear.axial_strain"})
-    if (key.rfind(prefix, 0) == 0) return false;
-  return true;
-}
-
-std::map<std::string, std::string> settings_of(const RunData& r) {
-  std::map<std::string, std::string> all, out;
-  flatten(r.summary["case"], "", all);
-  for (const auto& [k, v] : all)
-    if (is_setting(k)) out[k] = v;
-  return out;
-}
-
-// The keys whose values differ between the runs of one case.
-std::set<std::string> variant_keys(const std::vector<const RunData*>& group) {
-  std::vector<std::map<std::string, std::string>> flat;
-  for (const RunData* g : group) flat.push_back(settings_of(*g));
+// The keys whose values differ between the runs of one case. For pairing
+// runs of two cases (same_settings) the final strain is left out: a
+// shorter run shares the peak of a longer one.
+std::set<std::string> variant_keys(const std::vector<const RunData*>& group, bool with_final_strain = true) {
   std::set<std::string> keys;
-  for (const auto& f : flat)
-    for (const auto& [k, v] : f)
-      for (const auto& g : flat)
-        if (!g.count(k) || g.at(k) != v) keys.insert(k);
+  for (const RunData* f : group)
+    for (const auto& [k, v] : f->settings)
+      for (const RunData* g : group)
+        if (!g->settings.count(k) || g->settings.at(k) != v) keys.insert(k);
+  if (!with_final_strain) keys.erase("shear.axial_strain");
   return keys;
 }
 
-bool is_first_of_its_case(const RunData& r, const std::map<std::string, std::vector<const RunData*>>& by_name) {
-  return by_name.at(r.name).front() == &r;
+// A setting's value as text, "(default)" where the run's echo lacks it.
+std::string setting(const RunData& r, const std::string& key) {
+  const auto it = r.settings.find(key);
+  return it == r.settings.end() ? "(default)" : it->second;
 }
 
 // The run of `others` (another case) made at r's settings: equal values on
@@ -259,20 +252,11 @@ const RunData* same_settings(const RunData& r, const std::vector<const RunData*>
   // The loading rate always: a case run once at one rate and another run
   // once at another are not a pair.
   std::set<std::string> keys = {"shear.inertial_number", "shear.strain_rate"};
-  for (const auto& k : variant_keys(mine)) keys.insert(k);
-  for (const auto& k : variant_keys(others)) keys.insert(k);
-  const auto a = settings_of(r);
+  for (const auto& k : variant_keys(mine, false)) keys.insert(k);
+  for (const auto& k : variant_keys(others, false)) keys.insert(k);
   for (const RunData* o : others) {
-    const auto b = settings_of(*o);
-    bool same = true;
-    for (const auto& k : keys) {
-      const auto ia = a.find(k), ib = b.find(k);
-      const std::string va = ia == a.end() ? "(default)" : ia->second, vb = ib == b.end() ? "(default)" : ib->second;
-      if (va != vb) {
-        same = false;
-        break;
-      }
-    }
+    const bool same = std::all_of(keys.begin(), keys.end(),
+                                  [&](const std::string& k) { return setting(r, k) == setting(*o, k); });
     if (same) return o;
   }
   return nullptr;
@@ -383,7 +367,7 @@ std::string write_report(const ReportOptions& o) {
           std::snprintf(text, sizeof text, k.statement, r->name.c_str(), name.c_str());
           const auto it = by_name.find(name);
           if (it == by_name.end()) {
-            if (variant_keys(by_name.at(r->name)).empty() || is_first_of_its_case(*r, by_name))
+            if (by_name.at(r->name).front() == r)  // once per case, not once per run of it
               ord << "| " << text << " | not run | \u2013 |\n";
             continue;
           }
@@ -412,22 +396,13 @@ std::string write_report(const ReportOptions& o) {
     std::ostringstream var;
     for (const auto& [name, group] : by_name) {
       if (group.size() < 2 || group.front()->set != set) continue;
-      std::vector<std::map<std::string, std::string>> flat(group.size());
-      for (std::size_t i = 0; i < group.size(); ++i) flatten(group[i]->summary["case"], "", flat[i]);
-      std::set<std::string> keys;
-      for (const auto& f : flat)
-        for (const auto& [k, v] : f)
-          for (const auto& g : flat)
-            if (!g.count(k) || g.at(k) != v) keys.insert(k);
+      const std::set<std::string> keys = variant_keys(group);
       for (std::size_t i = 0; i < group.size(); ++i) {
-        std::string setting;
-        for (const auto& k : keys) {
-          if (k.rfind("case.", 0) == 0 || k.rfind("fields.", 0) == 0 || k.rfind("figures.", 0) == 0) continue;
-          setting += (setting.empty() ? "" : ", ") + k + " = " + (flat[i].count(k) ? flat[i].at(k) : "(default)");
-        }
+        std::string settings;
+        for (const auto& k : keys) settings += (settings.empty() ? "" : ", ") + k + " = " + setting(*group[i], k);
         const RunData& r = *group[i];
         const json* b = first_band(r);
-        var << "| " << name << " | " << r.label << " | " << (setting.empty() ? "as shipped" : setting) << " | "
+        var << "| " << name << " | " << r.label << " | " << (settings.empty() ? "as shipped" : settings) << " | "
             << fmt(1e-6 * number_at(r.summary, {"peak", "q"})) << " | "
             << fmt(100.0 * number_at(r.summary, {"peak", "axial_strain_at_peak_q"})) << " | "
             << fmt(1e-6 * r.platen_peak_q) << ", " << fmt(100.0 * r.platen_peak_strain) << " | "
