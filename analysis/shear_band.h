@@ -207,11 +207,8 @@ BandProfile band_profile(std::span<const Vec2> centres, std::span<const double> 
 
 // Does the band pass through a circle (e.g. an imperfection seeded in the
 // specimen)? Yes when the distance from the circle's centre to the band's
-// centre line is at most half the band width plus the radius.
-struct Circle {
-  Vec2 centre{0.0, 0.0};  // m, world frame
-  double radius = 0.0;    // m
-};
+// centre line is at most half the band width plus the radius (Circle:
+// core/types.h).
 struct RegionHit {
   double distance = 0.0;  // m, |centre line to circle centre|
   bool passes = false;

@@ -26,6 +26,13 @@ inline Vec2 cross(double omega, const Vec2& r) { return {-omega * r.y(), omega *
 // Left perpendicular: the contact tangent t = perp(n) = (-n_y, n_x).
 inline Vec2 perp(const Vec2& v) { return {-v.y(), v.x()}; }
 
+// A circle in the plane: an imperfect region of a specimen (cases/specimens),
+// a region a shear band may pass through (analysis/shear_band.h).
+struct Circle {
+  Vec2 centre{0.0, 0.0};  // m, world frame
+  double radius = 0.0;    // m
+};
+
 // Degrees of freedom a body may have fixed (prescribed velocity, see Bodies).
 enum Dof : std::uint8_t { kDofNone = 0, kDofX = 1, kDofY = 2, kDofRot = 4, kDofAll = 7 };
 

@@ -33,7 +33,7 @@ constexpr double kR = 0.005;  // m, 003 §3
 // cells of the disc's bounding square: independent of the closed-form lens
 // in sample_hex.cpp; error ~ (perimeter x cell) / 2, about 1e-4 of a disc
 // at n = 400.
-double grid_area_in_circle(const Vec2& c, double r, const sb::cases::Circle& w, int n = 400) {
+double grid_area_in_circle(const Vec2& c, double r, const Circle& w, int n = 400) {
   const double h = 2.0 * r / n;
   long long in = 0;
   for (int i = 0; i < n; ++i)
@@ -44,7 +44,7 @@ double grid_area_in_circle(const Vec2& c, double r, const sb::cases::Circle& w, 
   return static_cast<double>(in) * h * h;
 }
 
-double grid_porosity(const std::vector<DiscDef>& discs, const sb::cases::Circle& w) {
+double grid_porosity(const std::vector<DiscDef>& discs, const Circle& w) {
   double solid = 0.0;
   for (const DiscDef& d : discs) {
     const double dist = (d.position - w.centre).norm();
@@ -111,7 +111,7 @@ TEST(ImperfectJammed, PorosityWithinHalfADiscOfTheTarget) {
   ASSERT_EQ(s.report.regions.size(), 2u);
   int total_before = 0, total_after = 0;
   for (std::size_t k = 0; k < 2; ++k) {
-    const sb::cases::Circle& w = spec.regions[k].circle;
+    const Circle& w = spec.regions[k].circle;
     const RegionReport& rr = s.report.regions[k];
     const double area = kPi * w.radius * w.radius;
     const double half_disc = 0.5 * kPi * kR * kR / area;  // 0.0030
@@ -159,7 +159,7 @@ TEST(ImperfectJammed, ContactNetworkAtTheConfiningStress) {
   const double eps = spec.jam.pressure * spec.jam.thickness / (std::sqrt(3.0) * spec.jam.kn);
   for (std::size_t k = 0; k < 2; ++k) {
     const RegionReport& rr = s.report.regions[k];
-    const sb::cases::Circle& w = spec.regions[k].circle;
+    const Circle& w = spec.regions[k].circle;
     // The region's discs: not on a lattice site (the fill's positions are
     // random), found by their distance from the nearest site.
     const HexSample lat = hex_specimen(spec.specimen);
@@ -230,7 +230,7 @@ TEST(ImperfectJammed, ShakenIsTheDefaultAndUnchanged) {
   ASSERT_EQ(s.discs.size(), 4898u);  // 003 §4
   const HexSample lat = hex_specimen(def.specimen);
   for (std::size_t k = 0; k < 2; ++k) {
-    const sb::cases::Circle& w = def.regions[k].circle;
+    const Circle& w = def.regions[k].circle;
     const double area = kPi * w.radius * w.radius;
     EXPECT_NEAR(grid_porosity(s.discs, w), grid_porosity(lat.discs, w) + 26.0 * kPi * kR * kR / area, 2e-4);
     EXPECT_EQ(s.report.regions[k].removed, 26);

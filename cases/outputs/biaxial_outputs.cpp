@@ -55,7 +55,7 @@ struct BiaxialOutputs::Impl {
   std::unique_ptr<bool[]> include;     // per body, for coordination()
   double friction = 0.0;
   double grain_diameter = 0.0;       // m, median over the grains at the reference state
-  std::vector<sb::Circle> regions;   // imperfections
+  std::vector<Circle> regions;   // imperfections
   Snapshot ref;
   std::vector<Vec2> shape_offset;
   std::vector<BodyPair> neighbours;
@@ -123,7 +123,7 @@ BiaxialOutputs::BiaxialOutputs(std::shared_ptr<const OutputsSpec> spec, fs::path
 BiaxialOutputs::~BiaxialOutputs() = default;
 
 void BiaxialOutputs::begin(World& world, const std::vector<Index>& grains, double friction,
-                           std::vector<sb::Circle> regions) {
+                           std::vector<Circle> regions) {
   Impl& m = *impl_;
   const OutputsSpec& spec = *m.spec;
   m.grains = grains;

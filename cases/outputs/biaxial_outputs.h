@@ -19,7 +19,6 @@
 
 #include "cases/input/case_common.h"
 #include "cases/input/case_reader.h"
-#include "analysis/shear_band.h"
 #include "core/world.h"
 
 #include <nlohmann/json.hpp>
@@ -45,7 +44,7 @@ class BiaxialOutputs {
   // and walls are not grains); friction: the grain-grain sliding friction;
   // regions: the specimen's imperfections (bands are checked against them).
   void begin(World& world, const std::vector<Index>& grains, double friction,
-             std::vector<sb::Circle> regions = {});
+             std::vector<Circle> regions = {});
   // Extra columns of series.csv, after the fixed ones.
   std::vector<std::string> columns() const;
   // At every record (contacts recorded at this step): the values of

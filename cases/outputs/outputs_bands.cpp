@@ -15,8 +15,6 @@ namespace {
 // deg, the acute angle between a band and the minor principal direction.
 double folded(double inclination_deg) { return inclination_deg <= 90.0 ? inclination_deg : 180.0 - inclination_deg; }
 
-double or_null_number(double v) { return std::isfinite(v) ? v : 0.0; }
-
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 // Least-squares slope of y against x over the rows with |x - x0| <= h; NaN
@@ -41,7 +39,7 @@ double slope_near(const std::vector<double>& x, const std::vector<double>& y, do
 }  // namespace
 
 nlohmann::json bands_json(std::span<const Vec2> centres, std::span<const double> values, double grain_diameter,
-                          std::span<const sb::Circle> regions) {
+                          std::span<const Circle> regions) {
   nlohmann::json out = nlohmann::json::array();
   std::vector<Band> bands;
   try {
@@ -63,7 +61,7 @@ nlohmann::json bands_json(std::span<const Vec2> centres, std::span<const double>
                    {"width_diameters", b.width_diameters},
                    {"significance", b.significance},
                    {"coverage", b.coverage},
-                   {"contrast", or_null_number(b.contrast)},
+                   {"contrast", number_or_null(b.contrast)},
                    {"grains", b.grains},
                    {"passes_imperfections", hits}});
   }

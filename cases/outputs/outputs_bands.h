@@ -49,7 +49,7 @@ constexpr double kDilatancyWindow = 0.005;  // -
 // values: the band is where they are high (NaN: no value, skipped);
 // grain_diameter: m; regions: the specimen's imperfections (may be empty).
 nlohmann::json bands_json(std::span<const Vec2> centres, std::span<const double> values, double grain_diameter,
-                          std::span<const sb::Circle> regions);
+                          std::span<const Circle> regions);
 
 // summary.json "shear_band" from the written states' numbers (outputs
 // "states"), the series (axial_strain, volumetric_strain,

@@ -23,7 +23,6 @@
 #pragma once
 
 #include "analysis/dissipation_map.h"
-#include "analysis/shear_band.h"
 #include "analysis/polar_histogram.h"
 #include "analysis/snapshot.h"
 #include "cases/input/outputs_spec.h"
@@ -60,7 +59,7 @@ struct FieldContext {
   std::span<const BodyPair> neighbours;        // grain pairs at the reference state
   double friction = 0.0;                       // grain-grain mu (mobilisation)
   double grain_diameter = 0.0;                 // m, median grain diameter at the reference state (bands)
-  std::span<const sb::Circle> regions;         // the specimen's imperfections (bands pass through them?)
+  std::span<const Circle> regions;         // the specimen's imperfections (bands pass through them?)
 };
 
 // The grain-grain contacts among `contacts` (walls and membrane discs left out).

@@ -62,6 +62,13 @@ std::string title_of(const std::string& what, const StateInfo& s) {
   return what + (s.tag == "peak" ? " at peak q" : s.tag == "end" ? " at the end" : "") + ", axial strain " + buf;
 }
 
+// The bands found in field f at state s (outputs_bands.h), or null when
+// none were measured there.
+const nlohmann::json* bands_of(const StateInfo& s, const std::string& f) {
+  if (!s.bands.is_object() || !s.bands.contains(f) || !s.bands[f].is_array()) return nullptr;
+  return &s.bands[f];
+}
+
 }  // namespace
 
 nlohmann::json figure_manifest(const OutputsSpec& spec, const CaseInfo& info, const std::vector<StateInfo>& states,
@@ -102,7 +109,7 @@ nlohmann::json figure_manifest(const OutputsSpec& spec, const CaseInfo& info, co
       e["range"] = range_of(f);
       e["inputs"] = geometry;
       e["inputs"]["values"] = "fields/" + f + "_" + t + ".csv";
-      if (s.bands.is_object() && s.bands.contains(f) && s.bands[f].is_array()) e["bands"] = s.bands[f];
+      if (const nlohmann::json* b = bands_of(s, f)) e["bands"] = *b;
       figs.push_back(e);
     }
     if (spec.has_figure("dissipation") && !grid.is_null()) {
@@ -161,8 +168,7 @@ nlohmann::json figure_manifest(const OutputsSpec& spec, const CaseInfo& info, co
                              {{"shapes", "fields/shapes_" + s->tag + ".csv"},
                               {"walls", "fields/walls_" + s->tag + ".csv"},
                               {"values", "fields/" + f + "_" + s->tag + ".csv"}}}};
-        if (s == strip.back() && s->bands.is_object() && s->bands.contains(f) && s->bands[f].is_array())
-          p["bands"] = s->bands[f];
+        if (const nlohmann::json* b = bands_of(*s, f); b && s == strip.back()) p["bands"] = *b;
         panels.push_back(p);
       }
       figs.push_back({{"file", "figures/" + f + "_strip.png"},
@@ -377,6 +383,8 @@ sr::Plot draw_particle_field(const fs::path& out, const nlohmann::json& e) {
 sr::StripPlot draw_particle_strip(const fs::path& out, const nlohmann::json& e) {
   const std::string field = e.at("field").get<std::string>();
   const FieldLook& look = looks().at(field);
+  // The panels hold spans (render/plots.h FieldPanel): every panel's
+  // geometry and values are loaded first and kept until the strip is drawn.
   std::vector<Geometry> geometry;
   std::vector<std::vector<double>> values;
   for (const auto& pe : e.at("panels")) {

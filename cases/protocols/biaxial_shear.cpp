@@ -155,10 +155,10 @@ void BiaxialRun::begin_shear(Shearing& sh) {
   std::visit([&friction](const auto& t) { friction = t.at(kGrain, kGrain).tangential.mu; }, c_.law);
   // The imperfections as circles (a polygon: the circle about its vertices'
   // mean through its farthest vertex), for "does the band pass through them".
-  std::vector<sb::Circle> regions;
+  std::vector<Circle> regions;
   for (const Region& r : c_.hex.regions) {
     if (r.shape == Region::Shape::circle) {
-      regions.push_back({r.circle.centre, r.circle.radius});
+      regions.push_back(r.circle);
       continue;
     }
     Vec2 c(0.0, 0.0);

@@ -46,10 +46,7 @@ namespace sb::cases {
 struct Rect {
   Vec2 lo{0.0, 0.0}, hi{0.0, 0.0};  // m, axis-aligned, lo < hi
 };
-struct Circle {
-  Vec2 centre{0.0, 0.0};  // m
-  double radius = 0.0;    // m, > 0
-};
+// Circle (core/types.h): radius > 0 here.
 // A simple polygon (either orientation, convex or not); vertices in m.
 using Polygon = std::vector<Vec2>;
 
