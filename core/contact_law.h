@@ -313,14 +313,9 @@ struct ContactLaw {
       // (RollingFrictionRolling's f_r_tangential: 003 Eq. 1, f_t = f_s +
       // f_r); a per-law parameter, so the branch goes the same way for
       // every contact of a run.
-      if constexpr (requires { Rolling::acts_tangentially(p.rolling); }) {
-        if (Rolling::acts_tangentially(p.rolling))
-          out.ft += r.fr;
-        else
-          out.fr = r.fr;
-      } else {
-        out.fr = r.fr;
-      }
+      bool at_contact = false;
+      if constexpr (requires { Rolling::acts_tangentially(p.rolling); }) at_contact = Rolling::acts_tangentially(p.rolling);
+      (at_contact ? out.ft : out.fr) += r.fr;
       if constexpr (kWork) {
         work->roll += r.work_plastic;
         work->visc += r.work_visc;
