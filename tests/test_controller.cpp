@@ -64,3 +64,32 @@ TEST(Servo, ClosesTheStatedFractionOfTheStressErrorOnAKnownStiffness) {
   const double stress1 = w.walls().force[i].y() / area;
   EXPECT_NEAR((stress1 - stress0) / (target - stress0), 0.3, 1e-9);
 }
+
+// A wall pressing on a plant stress = k (x - x0(t)) whose free end x0
+// recedes at a constant speed u (a specimen dilating under a drained side
+// wall), by hand, one step at a time. The proportional servo settles with
+// the lag its law predicts, e = u k dt / relax; with the integral part the
+// error goes to zero, without overshooting the target on the way.
+TEST(Servo, TheIntegralPartRemovesTheLagOfAMovingBoundary) {
+  const double k = 3.5e11, dt = 5e-8, u = 0.08, target = 1e5;  // Pa/m, s, m/s, Pa
+  const ServoLaw servo{0.05, 1.0};                               // the biaxial runs' relax; the cap far away
+  auto settle = [&](bool with_integral, double* max_stress) {
+    double x = target / k, x0 = 0.0, integral = 0.0;  // m, m, m/s: at the target, at rest
+    *max_stress = 0.0;
+    double e = 0.0;
+    for (int n = 0; n < 5000; ++n) {
+      const double stress = k * (x - x0);
+      *max_stress = std::max(*max_stress, stress);
+      e = target - stress;
+      x += servo.velocity(e, k, dt, with_integral ? &integral : nullptr) * dt;
+      x0 -= u * dt;
+    }
+    return e;
+  };
+  double peak = 0.0;
+  const double lag = settle(false, &peak);
+  EXPECT_NEAR(lag, -u * k * dt / 0.05, 1e-6 * u * k * dt / 0.05);  // the stress stays above the target
+  const double rest = settle(true, &peak);
+  EXPECT_LT(std::fabs(rest), 1e-6 * std::fabs(lag));
+  EXPECT_LE(peak, target - lag + 1e-6 * target);  // never beyond the proportional servo's lag
+}

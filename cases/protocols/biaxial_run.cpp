@@ -172,11 +172,13 @@ void BiaxialRun::control(World& w) {
                            : area() / height;
   // Servo on one wall along its inward direction (core/controller.h).
   const ServoLaw servo{kServoRelax, kServoMaxStepD50 * c_.d50 / w.dt()};
-  auto hold = [&](Index wall, Vec2 inward, double length, double target) {
+  // integral: the servo's integral part (drained shearing's side walls,
+  // which must keep moving; core/controller.h), or none.
+  auto hold = [&](Index wall, Vec2 inward, double length, double target, double* integral = nullptr) {
     const auto i = static_cast<std::size_t>(wall);
     const double area_w = length * t;
     const double stress = -walls.force[i].dot(inward) / area_w;
-    walls.vel[i] = inward * servo.velocity(target - stress, walls.stiffness[i] / area_w, w.dt());
+    walls.vel[i] = inward * servo.velocity(target - stress, walls.stiffness[i] / area_w, w.dt(), integral);
   };
   if (!shearing_) {
     hold(box().top, Vec2(0, -1), width, target_);
@@ -199,8 +201,12 @@ void BiaxialRun::control(World& w) {
       walls.vel[static_cast<std::size_t>(box().right)] = Vec2(0.5 * dw / w.dt(), 0);
       walls.vel[static_cast<std::size_t>(box().left)] = Vec2(-0.5 * dw / w.dt(), 0);
     } else {
-      hold(box().left, Vec2(1, 0), height, shearing_ ? c_.pressure : target_);
-      hold(box().right, Vec2(-1, 0), height, shearing_ ? c_.pressure : target_);
+      // Drained shearing: the side walls follow the specimen's lateral
+      // strain at the confining stress, with the integral part (a
+      // proportional servo lags: core/controller.h). The preparation's
+      // targets are still, and stay proportional.
+      hold(box().left, Vec2(1, 0), height, shearing_ ? c_.pressure : target_, shearing_ ? &side_integral_[0] : nullptr);
+      hold(box().right, Vec2(-1, 0), height, shearing_ ? c_.pressure : target_, shearing_ ? &side_integral_[1] : nullptr);
     }
   } else if (shearing_ && c_.shear.mode == ShearMode::kConstantVolume) {
     // Flexible boundary at constant volume: the lateral pressure is

@@ -102,6 +102,7 @@ class BiaxialRun {
   Mat2 load_moment_ = Mat2::Zero();    // N m, grain-pressure loads' part of the average stress
   double target_ = 0.0;                // Pa, of the preparation servos
   bool shearing_ = false;
+  double side_integral_[2] = {0.0, 0.0};  // m/s, the side-wall servos' integral parts (left, right), when shearing drained
   double strain_rate_ = 0.0;           // 1/s
   double current_rate_ = 0.0;          // 1/s, of the platens now
   double ramp_time_ = 0.0;             // s
