@@ -6,6 +6,7 @@ add_library(shearband_core
   world_broadphase.cpp
   world_build.cpp
   world_contacts.cpp
+  world_dashpots.cpp
   world_integrate.cpp
   world_io.cpp
   world_step.cpp

@@ -42,6 +42,10 @@ struct ContactInput {
   double r_eff = 0.0;    // m, effective radius r_A*r_B/(r_A+r_B) (002 App. B; wall: r -> infinity)
   double r_min = 0.0;    // m, the smaller radius
   double dt = 0.0;       // s
+  // The rolling moment's dashpot (on w_rel) is left to the implicit phase
+  // (World::implicit_dashpots, core/world_dashpots.cpp): the part returns
+  // the moment without it, its coefficient and the cap on the total.
+  bool implicit_moment_dashpot = false;
 };
 
 // Work done in this step by the dissipative parts of one contact (J), and
@@ -99,6 +103,10 @@ struct ContactOutput {
   double fr = 0.0;  // N, rolling friction force: the generalised force conjugate to the rolling velocity (003);
                     // 0 when the law puts it in ft (acts_tangentially)
   bool sliding = false;  // the Coulomb limit is active
+  // With ContactInput::implicit_moment_dashpot: the moment dashpot the
+  // implicit phase adds to m (0: none), and the cap on |m + its moment|.
+  double m_dashpot = 0.0;  // N m s/rad
+  double m_limit = 0.0;    // N m
 };
 
 // ---------------------------------------------------------------------------
@@ -228,6 +236,8 @@ struct CoulombTangential {
 //   static double rotational_damping(const Params&, double fn, const ContactInput&)     N m s/rad
 //   static double tangential_stiffness(const Params&)                                   N/m (a force spring, 003)
 // and optionally
+//   static double moment_dashpot(const Params&)   N m s/rad, an absolute dashpot on w_rel that eval leaves
+//                                                 to the implicit phase when in.implicit_moment_dashpot
 //   static double tangential_damping(const Params&)                                     N s/m (its dashpot)
 //   static bool acts_tangentially(const Params&)   fr is added to ft at the contact point (003 Eq. 1 as written)
 struct RollingResult {
@@ -235,6 +245,8 @@ struct RollingResult {
   double fr = 0.0;            // N, rolling friction force, conjugate to v_r (003; see rolling_laws.h)
   double work_plastic = 0.0;  // J, dissipated by the plastic parts this step
   double work_visc = 0.0;     // J, dissipated by the dashpots this step
+  double m_dashpot = 0.0;     // N m s/rad, the moment dashpot left out of m (ContactInput::implicit_moment_dashpot)
+  double m_limit = 0.0;       // N m, the cap on |m + the dashpot's moment| (then)
 };
 
 struct NoRolling {
@@ -269,6 +281,8 @@ struct ContactLaw {
     [[no_unique_address]] typename Rolling::History rolling;
   };
   static constexpr bool kNeedsRollingVelocity = Rolling::kNeedsRollingVelocity;
+  // The rolling part has an absolute moment dashpot the implicit phase can take.
+  static constexpr bool kHasMomentDashpot = requires(const typename Rolling::Params& r) { Rolling::moment_dashpot(r); };
   // The case file's names of this law (contact.law): the rolling part's.
   static constexpr auto kNames = Rolling::kNames;
 
@@ -309,6 +323,8 @@ struct ContactLaw {
     if constexpr (Rolling::kActive) {
       const auto r = Rolling::eval(p.rolling, h.rolling, n.fn, in);
       out.m = r.m;
+      out.m_dashpot = r.m_dashpot;
+      out.m_limit = r.m_limit;
       // A rolling part may put its force at the contact point instead
       // (RollingFrictionRolling's f_r_tangential: 003 Eq. 1, f_t = f_s +
       // f_r); a per-law parameter, so the branch goes the same way for

@@ -93,8 +93,15 @@ struct IwashitaOdaRolling {
     const double m_old = -k * h.theta_el;
     const double trial = h.theta_el + dtheta;  // rad
     const double m_trial = -k * trial;         // N m
-    const CappedSpring c = capped_spring(m_trial, k, 0.0, -p.c_r * in.w_rel, p.eta * std::fabs(fn));
+    const double limit = p.eta * std::fabs(fn);  // N m
+    // C_r left to the implicit phase (ContactInput::implicit_moment_dashpot).
+    const double c_r = in.implicit_moment_dashpot ? 0.0 : p.c_r;  // N m s/rad
+    const CappedSpring c = capped_spring(m_trial, k, 0.0, -c_r * in.w_rel, limit);
     RollingResult r;
+    if (in.implicit_moment_dashpot) {
+      r.m_dashpot = p.c_r;
+      r.m_limit = limit;
+    }
     if (c.spring != m_trial) {  // slipped (k > 0: with k = 0 the trial moment is 0)
       h.theta_el = -c.spring / k;
       r.work_plastic = -0.5 * (m_old + c.spring) * (trial - h.theta_el);
@@ -111,6 +118,7 @@ struct IwashitaOdaRolling {
   static double rotational_stiffness(const Params& p, double fn, const ContactInput& in) { return stiffness(p, fn, in); }
   static double rotational_damping(const Params& p, double, const ContactInput&) { return p.c_r; }
   static double tangential_stiffness(const Params&) { return 0.0; }
+  static double moment_dashpot(const Params& p) { return p.c_r; }
 };
 
 // ---------------------------------------------------------------------------
@@ -298,10 +306,17 @@ struct RollingFrictionRolling {
     const double du = in.vr * in.dt, dtheta = in.w_rel * in.dt;
     const double f_old = h.fr, m_old = h.m;
     const CappedSpring f = capped_spring(h.fr, p.k_r, du, -p.c_r * in.vr, p.mu_r * std::fabs(fn));
-    const CappedSpring m = capped_spring(h.m, p.k_theta, dtheta, -p.c_theta * in.w_rel, p.mu_theta * in.r_min * std::fabs(fn));
+    const double m_limit = p.mu_theta * in.r_min * std::fabs(fn);  // N m
+    // c_theta left to the implicit phase (ContactInput::implicit_moment_dashpot).
+    const double c_theta = in.implicit_moment_dashpot ? 0.0 : p.c_theta;  // N m s/rad
+    const CappedSpring m = capped_spring(h.m, p.k_theta, dtheta, -c_theta * in.w_rel, m_limit);
     h.fr = f.spring;
     h.m = m.spring;
     RollingResult r;
+    if (in.implicit_moment_dashpot) {
+      r.m_dashpot = p.c_theta;
+      r.m_limit = m_limit;
+    }
     r.fr = f.total;
     r.m = m.total;
     r.work_plastic = -0.5 * (f_old + f.spring) * f.plastic - 0.5 * (m_old + m.spring) * m.plastic;
@@ -341,6 +356,9 @@ struct RollingFrictionRolling {
   }
   static double tangential_stiffness(const Params& p) { return p.f_r_tangential ? p.k_r : 0.0; }
   static double tangential_damping(const Params& p) { return p.f_r_tangential ? p.c_r : 0.0; }
+  // c_theta, 003 Table 2's stiff dashpot (1 N m s/rad on 5 mm discs: C dt / I
+  // ~ 20 at the springs' step), is the one the implicit phase can take.
+  static double moment_dashpot(const Params& p) { return p.c_theta; }
 };
 
 using IwashitaOdaLaw = ContactLaw<LinearNormal, CoulombTangential, IwashitaOdaRolling>;

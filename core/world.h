@@ -91,6 +91,11 @@ struct WorldSettings {
   // changes the answer: 003's no-rolling lattice peaks 34% lower in q than
   // with the short step (README.md "Dashpots and the time step").
   bool scale_damped_inertia = false;
+  // The rolling moment's absolute dashpot (003's c_theta, Iwashita-Oda's
+  // C_r) integrated implicitly instead (core/world_dashpots.cpp): the step
+  // stays the springs' and the dashpot still resists a steady rotation
+  // with c w. Not with scale_damped_inertia.
+  bool implicit_dashpots = false;
   int threads = 1;                 // OpenMP threads for the contact and integration loops (results
                                    // differ from one thread's by round-off, are repeatable for a given count)
 };
@@ -295,6 +300,21 @@ class World {
     bool elastic_now = false;  // ... and sums the stored energy this step
     bool dissipation = false;  // ... and lists the contacts that dissipated for the observer
     bool damp = false;         // local damping is on
+    bool implicit = false;     // the law's moment dashpots go to implicit_dashpots (WorldSettings::implicit_dashpots)
+  };
+  // One contact's moment dashpot left to implicit_dashpots: the moment
+  // M on B (-M on A) is m_spring + dash, dash = -c (w_B - w_A) at the
+  // step's new rates, |M| <= limit.
+  struct DashpotRow {
+    Index a = -1;          // body A, or -1 for a wall
+    Index b = -1;          // body B
+    double c = 0.0;        // N m s/rad
+    double m_spring = 0.0; // N m, the rest of the contact's moment on B, already applied
+    double limit = 0.0;    // N m
+    double w_old = 0.0;    // rad/s, w_B - w_A the contact loop saw (v(t - dt/2))
+    double dash = 0.0;     // N m, the dashpot's moment on B, once solved
+    bool solved = true;    // in the linear solve (false: held at the cap, dash fixed)
+    std::int64_t record = -1;  // its ContactRecord (records_), when recording
   };
 
   void initialize();
@@ -312,6 +332,7 @@ class World {
     Vec2* force = nullptr;
     double* moment = nullptr;
     std::vector<ContactRecord>* records = nullptr;        // when recording
+    std::vector<DashpotRow>* rows = nullptr;              // when StepContext::implicit
     std::vector<ContactDissipation>* dissipation = nullptr;  // when observed
     bool want_elastic = false;  // StepContext::elastic_now
     ContactWork work;
@@ -334,6 +355,8 @@ class World {
   void wall_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist, const StepContext& ctx);
   void bond_forces(const StepContext& ctx);
   void apply_loads();
+  void implicit_dashpots(const StepContext& ctx);
+  int solve_dashpots();
   void integrate(const StepContext& ctx);
   template <bool kDamp, bool kWork, bool kRaised>
   void integrate_bodies();
@@ -391,6 +414,19 @@ class World {
   std::vector<std::vector<Vec2>> thread_force_;
   std::vector<std::vector<double>> thread_moment_;
   std::vector<std::vector<ContactRecord>> thread_records_;
+  std::vector<std::vector<DashpotRow>> thread_rows_;
+  // The implicit moment dashpots of the step (implicit_dashpots) and the
+  // solver's vectors, per body (storage reused from step to step).
+  std::vector<DashpotRow> rows_;
+  struct DashpotSolve {
+    // Per body, and one slot more for the walls (rate 0, never solved for):
+    std::vector<double> x, rhs, r, z, p, ap;  // rad/s, N m, N m, rad/s, rad/s, N m: the unknown rates and CG's vectors
+    std::vector<double> inertia_dt, precond;  // N m s/rad: I / dt, and the diagonal of I / dt + L
+    std::vector<double> free;                 // 1: the rotation is integrated, 0: fixed (or the walls' slot)
+    // Per row, the solve's copy of rows_: the bodies and c (0 once held at the cap).
+    std::vector<Index> ra, rb;
+    std::vector<double> rc;  // N m s/rad
+  } dash_;
   std::vector<std::vector<ContactDissipation>> thread_dissipation_;
   std::vector<ContactChunk> chunks_;
   std::vector<IntegratePartial> integrate_parts_;

@@ -38,6 +38,9 @@ World::World(const WorldSettings& s) : settings_(s), law_(LawTable<LinearLaw>{})
   if (s.threads > 1) throw InputError("threads > 1 needs a build with OpenMP (SHEARBAND_OPENMP)");
 #endif
   if (s.dt_interval < 1) throw InputError("dt_interval must be >= 1 step");
+  if (s.implicit_dashpots && s.scale_damped_inertia)
+    throw InputError("world.implicit_dashpots and world.scale_damped_inertia are two answers to one problem (dashpots "
+                     "the springs' step cannot carry): set one of them");
   if (!finite(s.gravity)) throw InputError("gravity must be finite");
 }
 

@@ -60,6 +60,7 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
     c.moment = bodies_.moment.data();
     c.records = record ? &records_ : nullptr;
     c.dissipation = ctx.dissipation ? &dissipation_ : nullptr;
+    c.rows = ctx.implicit ? &rows_ : nullptr;
     c.want_elastic = ctx.elastic_now;
     chunk_of(c);
     finish(c);
@@ -71,6 +72,7 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
   thread_moment_.resize(t_count);
   thread_records_.resize(t_count);
   thread_dissipation_.resize(t_count);
+  thread_rows_.resize(t_count);
   chunks_.assign(t_count, ContactChunk{});
 #pragma omp parallel num_threads(nt)
   {
@@ -83,6 +85,7 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
     thread_moment_[t].assign(nb, 0.0);
     thread_records_[t].clear();
     thread_dissipation_[t].clear();
+    thread_rows_[t].clear();
     ContactChunk& c = chunks_[t];
     c.k0 = np * t / t_count;
     c.k1 = np * (t + 1) / t_count;
@@ -90,6 +93,7 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
     c.moment = thread_moment_[t].data();
     c.records = record ? &thread_records_[t] : nullptr;
     c.dissipation = ctx.dissipation ? &thread_dissipation_[t] : nullptr;
+    c.rows = ctx.implicit ? &thread_rows_[t] : nullptr;
     c.want_elastic = ctx.elastic_now;
     chunk_of(c);
   }
@@ -100,6 +104,12 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
       bodies_.moment[i] += thread_moment_[t][i];
     }
   for (std::size_t t = 0; t < t_count; ++t) {
+    // A row's record index was into its thread's records.
+    const auto record_offset = static_cast<std::int64_t>(records_.size());
+    for (DashpotRow& row : thread_rows_[t]) {
+      if (row.record >= 0) row.record += record_offset;
+      rows_.push_back(row);
+    }
     if (record) records_.insert(records_.end(), thread_records_[t].begin(), thread_records_[t].end());
     if (ctx.dissipation)
       dissipation_.insert(dissipation_.end(), thread_dissipation_[t].begin(), thread_dissipation_[t].end());
@@ -117,6 +127,7 @@ void World::contact_forces(const StepContext& ctx) {
     recorded_step_ = step_;
   }
   dissipation_.clear();
+  rows_.clear();
   std::visit(
       [&](const auto& table) {
         using Law = typename std::decay_t<decltype(table)>::LawType;
@@ -229,6 +240,7 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
     }
     in.w_rel = om[bb] - om[ba];
     in.inv_m_sum = inv_m[ba] + inv_m[bb];
+    if constexpr (Law::kHasMomentDashpot) in.implicit_moment_dashpot = chunk.rows != nullptr;
     if constexpr (Law::RollingPart::kActive) {
       in.inv_i_sum = inv_i[ba] + inv_i[bb];
       in.r_min = std::min(ra, rb);
@@ -289,6 +301,14 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
     if constexpr (kRecord) {
       chunk.records->push_back({a, b, contact_point(spos[a], rha, n), n, ov, o.fn, o.ft, o.m, o.sliding, bpos[bb] - bpos[ba]});
     }
+    if constexpr (Law::kHasMomentDashpot) {
+      // The moment dashpot, left to implicit_dashpots (its moment is added
+      // to the bodies and the record there).
+      if (o.m_dashpot > 0.0) {
+        const std::int64_t record = kRecord ? static_cast<std::int64_t>(chunk.records->size()) - 1 : -1;
+        chunk.rows->push_back({ba, bb, o.m_dashpot, o.m, o.m_limit, in.w_rel, 0.0, true, record});
+      }
+    }
     if constexpr (kWork) {
       work.slip += cw.slip;
       work.roll += cw.roll;
@@ -343,6 +363,7 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
     in.vs = vc.dot(t);
     in.w_rel = bodies_.omega[b];  // a wall does not rotate
     in.inv_m_sum = bodies_.inv_mass[b];  // a wall is infinitely heavy
+    if constexpr (Law::kHasMomentDashpot) in.implicit_moment_dashpot = ctx.implicit;
     if constexpr (Law::RollingPart::kActive) {
       in.inv_i_sum = bodies_.inv_inertia[b];
       in.r_eff = r;  // 002 App. B: r_wall -> infinity
@@ -373,6 +394,12 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
     if constexpr (kRecord) {
       records_.push_back({-static_cast<Index>(w) - 1, static_cast<Index>(s), cp, n, ov, o.fn, o.ft, o.m, o.sliding,
                           Vec2(0.0, 0.0)});
+    }
+    if constexpr (Law::kHasMomentDashpot) {
+      if (o.m_dashpot > 0.0) {
+        const std::int64_t record = kRecord ? static_cast<std::int64_t>(records_.size()) - 1 : -1;
+        rows_.push_back({-1, static_cast<Index>(b), o.m_dashpot, o.m, o.m_limit, in.w_rel, 0.0, true, record});
+      }
     }
     if constexpr (kWork) {
       work.slip += cw.slip;

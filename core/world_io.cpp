@@ -16,7 +16,8 @@
 //     checksum  u64      FNV-1a (64 bit) of the payload
 //   payload: sections in this order, each a tag (4 ASCII bytes), its
 //   length (u64) and its content:
-//     SETT  WorldSettings, fields in declaration order
+//     SETT  WorldSettings, fields in declaration order (since version 4
+//           implicit_dashpots)
 //     BODY  Bodies, every array in declaration order
 //     SHAP  Shapes        WALL  Walls (active included)     BOND  Bonds
 //     LAW   index of the AnyLawTable alternative (u32), n_materials (i32),
@@ -37,7 +38,8 @@
 //     LOAD  Loads (the external loads of the last step)
 //     OWNR  the owner's bytes
 // Not saved: the hooks (code), the profile, the contacts recorded for
-// output (recorded_step() is -1 after a restore), and the Box2D tree,
+// output (recorded_step() is -1 after a restore), the implicit dashpots'
+// rows and solver vectors (made afresh every step), and the Box2D tree,
 // which is rebuilt (see world.h, save()).
 //
 // Every struct is written through a structured binding that names all of
@@ -79,7 +81,8 @@ struct World::Io {
 namespace {
 
 constexpr char kMagic[8] = {'\x89', 'S', 'B', 'W', 'O', 'R', 'L', 'D'};
-constexpr std::uint32_t kVersion = 3;  // 2: the raised-inertia factors in STEP; 3: rolling_friction's f_r_tangential in LAW
+constexpr std::uint32_t kVersion = 4;  // 2: the raised-inertia factors in STEP; 3: rolling_friction's f_r_tangential in LAW;
+                                       // 4: implicit_dashpots in SETT
 constexpr std::size_t kHeaderBytes = 32;
 
 std::uint64_t fnv1a(std::string_view bytes) {
@@ -189,9 +192,9 @@ void fields(A&, T&) {}  // empty law parts (NoRolling, LinearNormal::History)
 template <class A, Is<WorldSettings> T>
 void fields(A& a, T& s) {
   auto& [thickness, gravity, local_damping, skin, skin_ratio, dt, dt_safety, dt_interval, max_overlap_ratio,
-         max_move_ratio, scale_damped_inertia, threads] = s;
+         max_move_ratio, scale_damped_inertia, implicit_dashpots, threads] = s;
   all(a, thickness, gravity, local_damping, skin, skin_ratio, dt, dt_safety, dt_interval, max_overlap_ratio,
-      max_move_ratio, scale_damped_inertia, threads);
+      max_move_ratio, scale_damped_inertia, implicit_dashpots, threads);
 }
 
 template <class A, Is<Bodies> T>

@@ -74,6 +74,10 @@ void World::step() {
     PhaseTimer t{profile_.apply_loads};
     apply_loads();
   }
+  if (ctx.implicit) {
+    PhaseTimer t{profile_.implicit_dashpots};
+    implicit_dashpots(ctx);
+  }
   if (ctx.track_work) {
     PhaseTimer t{profile_.wall_work};
     work_.wall_work(walls_);
@@ -119,6 +123,8 @@ World::StepContext World::begin_step() {
   ctx.elastic_now = ctx.track_work && work_.begin_step();
   ctx.dissipation = ctx.track_work && static_cast<bool>(dissipation_observer_);
   ctx.damp = settings_.local_damping > 0.0;
+  ctx.implicit = settings_.implicit_dashpots &&
+                 std::visit([](const auto& table) { return std::decay_t<decltype(table)>::LawType::kHasMomentDashpot; }, law_);
   return ctx;
 }
 

@@ -126,6 +126,14 @@ double World::estimate_critical_dt() {
   std::visit(
       [&](const auto& table) {
         using Law = typename std::decay_t<decltype(table)>::LawType;
+        // The moment dashpots implicit_dashpots takes do not bound the
+        // step (core/world_dashpots.cpp): left out of the sums.
+        const bool implicit = settings_.implicit_dashpots;
+        auto without_implicit = [implicit](PairStiffness k, const typename Law::Params& par) {
+          if constexpr (Law::kHasMomentDashpot)
+            if (implicit) k.cr = std::max(0.0, k.cr - Law::RollingPart::moment_dashpot(par.rolling));
+          return k;
+        };
         for (const Pair& p : pp_) {
           const auto a = static_cast<std::size_t>(p.a), b = static_cast<std::size_t>(p.b);
           const Vec2 d = shapes_.world_pos[b] - shapes_.world_pos[a];
@@ -142,7 +150,7 @@ double World::estimate_critical_dt() {
           in.inv_m_sum = bodies_.inv_mass[ba] + bodies_.inv_mass[bb];
           in.inv_i_sum = bodies_.inv_inertia[ba] + bodies_.inv_inertia[bb];
           const auto& par = table.at(shapes_.material[a], shapes_.material[b]);
-          const PairStiffness k = stiffness_of<Law>(par, par.normal.kn * ov, in);
+          const PairStiffness k = without_implicit(stiffness_of<Law>(par, par.normal.kn * ov, in), par);
           add(ba, k, g.point - bodies_.pos[ba], g.n);
           add(bb, k, g.point - bodies_.pos[bb], g.n);
         }
@@ -158,7 +166,7 @@ double World::estimate_critical_dt() {
           in.inv_m_sum = bodies_.inv_mass[b];
           in.inv_i_sum = bodies_.inv_inertia[b];
           const auto& par = table.at(walls_.material[w], shapes_.material[s]);
-          const PairStiffness k = stiffness_of<Law>(par, par.normal.kn * in.overlap, in);
+          const PairStiffness k = without_implicit(stiffness_of<Law>(par, par.normal.kn * in.overlap, in), par);
           // The lever to the wall's surface point q (not the middle of the
           // overlap, as the contact loop has it): the estimate has always
           // used q, and an overlap is a small fraction of the radius.
@@ -222,7 +230,7 @@ double World::estimate_critical_dt() {
                 in.r_eff = wall ? r : 0.5 * r;
                 in.inv_m_sum = bodies_.inv_mass[b] * (wall ? 1.0 : 2.0);
                 in.inv_i_sum = bodies_.inv_inertia[b] * (wall ? 1.0 : 2.0);
-                PairStiffness k = stiffness_of<Law>(par, 0.0, in);
+                PairStiffness k = without_implicit(stiffness_of<Law>(par, 0.0, in), par);
                 const double times = static_cast<double>(stack_s * (wall ? 1 : stack_max));  // contacts in one
                 k.kn *= times;
                 k.ks *= times;

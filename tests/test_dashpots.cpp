@@ -2,7 +2,9 @@
 // a dashpot the springs' step cannot carry shortens the step; with
 // WorldSettings::scale_damped_inertia the body is integrated at the
 // springs' step with its mass or inertia raised, and the viscous force of
-// slow motion is kept.
+// slow motion is kept; with WorldSettings::implicit_dashpots the moment
+// dashpots are solved for with the step's new rates
+// (core/world_dashpots.cpp), at the springs' step, with nothing raised.
 #include "core/energy_ledger.h"
 #include "core/world.h"
 
@@ -30,10 +32,14 @@ RollingFrictionLaw::Params moment_dashpot(double c_theta) {
 
 // Disc B pressed against a fixed disc A, free to turn only, driven by a
 // constant moment T on B: I dw/dt = T - c w, so w -> T / c.
-std::unique_ptr<World> driven_pair(double c_theta, double torque, double dt = 0.0, bool scale = true) {
+enum class Stiff { kSetStep, kScale, kImplicit };  // how the dashpot the step cannot carry is met
+
+std::unique_ptr<World> driven_pair(double c_theta, double torque, double dt = 0.0, Stiff how = Stiff::kScale,
+                                   double mu_theta = 1e6) {
   WorldSettings s;
   s.dt = dt;
-  s.scale_damped_inertia = scale;
+  s.scale_damped_inertia = how == Stiff::kScale;
+  s.implicit_dashpots = how == Stiff::kImplicit;
   auto w = std::make_unique<World>(s);
   DiscDef a;
   a.radius = kR;
@@ -43,8 +49,41 @@ std::unique_ptr<World> driven_pair(double c_theta, double torque, double dt = 0.
   b.position = Vec2(2.0 * kR - 1e-6, 0.0);  // overlap 1 um: f_n = 250 N
   b.fixed = kDofX | kDofY;
   w->add_disc(b);
-  w->set_law(LawTable<RollingFrictionLaw>(1, moment_dashpot(c_theta)));
+  RollingFrictionLaw::Params p = moment_dashpot(c_theta);
+  p.rolling.mu_theta = mu_theta;
+  w->set_law(LawTable<RollingFrictionLaw>(1, p));
   w->set_loads([torque](World& world) { world.loads().moment[1] = torque; });
+  return w;
+}
+
+// A patch of 003's lattice with every dashpot of Table 2's "no rolling"
+// row (c_r = 1 N s/m, c_theta = c_rolling, and damping ratios 0.02),
+// compressed by a wall.
+std::unique_ptr<World> dashpot_lattice(double c_rolling, Stiff how, double dt = 0.0) {
+  WorldSettings s;
+  s.dt = dt;
+  s.scale_damped_inertia = how == Stiff::kScale;
+  s.implicit_dashpots = how == Stiff::kImplicit;
+  auto w = std::make_unique<World>(s);
+  const int cols = 10, rows = 10;
+  const double pitch = 2.0 * kR * (1.0 - 1e-4);  // slightly pressed: contacts from the start
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols - (j % 2); ++i) {
+      DiscDef d;
+      d.radius = kR;
+      d.position = Vec2(kR + i * pitch + (j % 2) * 0.5 * pitch, kR + j * pitch * std::sqrt(3.0) / 2.0);
+      w->add_disc(d);
+    }
+  const double width = cols * pitch + 2.0 * kR * 1e-4, height = (rows - 1) * pitch * std::sqrt(3.0) / 2.0 + 2.0 * kR;
+  w->add_wall({Vec2(-kR, 0.0), Vec2(width + kR, 0.0), Vec2(0.0, 0.0), 0});
+  w->add_wall({Vec2(-kR, height), Vec2(width + kR, height), Vec2(0.0, -0.01), 0});  // m/s, closing
+  w->add_wall({Vec2(0.0, -kR), Vec2(0.0, height + kR), Vec2(0.0, 0.0), 0});
+  w->add_wall({Vec2(width, -kR), Vec2(width, height + kR), Vec2(0.0, 0.0), 0});
+  RollingFrictionLaw::Params p;
+  p.normal = {2.5e8, 0.02, 0.0, true};  // 003 Table 1
+  p.tangential = {2.0e8, 0.02, 0.0, 0.5};
+  p.rolling = {1e8, c_rolling, 1.0, 2.5, c_rolling, 1.0};  // 003 Table 2, "no rolling"
+  w->set_law(LawTable<RollingFrictionLaw>(1, p));
   return w;
 }
 
@@ -76,7 +115,7 @@ TEST(Dashpots, AStiffRollingDashpotKeepsTheSpringStepAndItsSteadyMoment) {
 // step is dt_safety (0.5) of it; nothing is raised and w -> T / c.
 TEST(Dashpots, ByDefaultAStiffDashpotShortensTheStep) {
   const double c = 1.0, torque = 0.01;  // N m s/rad, N m
-  auto w = driven_pair(c, torque, 0.0, false);
+  auto w = driven_pair(c, torque, 0.0, Stiff::kSetStep);
   w->step();
   const double inertia = w->bodies().inertia[1];
   EXPECT_NEAR(w->dt(), 0.5 * inertia / c, 1e-12 * inertia / c);
@@ -119,31 +158,7 @@ TEST(Dashpots, TheLedgerClosesWithRaisedInertia) {
 // compressed by a wall: it runs at the step of the same patch without the
 // rolling dashpots, stays stable, and its energy budget closes within 1%.
 TEST(Dashpots, NoRollingLatticeRunsAtTheSpringStep) {
-  auto build = [](double c_rolling) {
-    WorldSettings s;
-    s.scale_damped_inertia = true;
-    auto w = std::make_unique<World>(s);
-    const int cols = 10, rows = 10;
-    const double pitch = 2.0 * kR * (1.0 - 1e-4);  // slightly pressed: contacts from the start
-    for (int j = 0; j < rows; ++j)
-      for (int i = 0; i < cols - (j % 2); ++i) {
-        DiscDef d;
-        d.radius = kR;
-        d.position = Vec2(kR + i * pitch + (j % 2) * 0.5 * pitch, kR + j * pitch * std::sqrt(3.0) / 2.0);
-        w->add_disc(d);
-      }
-    const double width = cols * pitch + 2.0 * kR * 1e-4, height = (rows - 1) * pitch * std::sqrt(3.0) / 2.0 + 2.0 * kR;
-    w->add_wall({Vec2(-kR, 0.0), Vec2(width + kR, 0.0), Vec2(0.0, 0.0), 0});
-    w->add_wall({Vec2(-kR, height), Vec2(width + kR, height), Vec2(0.0, -0.01), 0});  // m/s, closing
-    w->add_wall({Vec2(0.0, -kR), Vec2(0.0, height + kR), Vec2(0.0, 0.0), 0});
-    w->add_wall({Vec2(width, -kR), Vec2(width, height + kR), Vec2(0.0, 0.0), 0});
-    RollingFrictionLaw::Params p;
-    p.normal = {2.5e8, 0.02, 0.0, true};  // 003 Table 1
-    p.tangential = {2.0e8, 0.02, 0.0, 0.5};
-    p.rolling = {1e8, c_rolling, 1.0, 2.5, c_rolling, 1.0};  // 003 Table 2, "no rolling"
-    w->set_law(LawTable<RollingFrictionLaw>(1, p));
-    return w;
-  };
+  auto build = [](double c_rolling) { return dashpot_lattice(c_rolling, Stiff::kScale); };
   auto free_dashpots = build(0.0);
   free_dashpots->step();
   auto w = build(1.0);
@@ -165,4 +180,142 @@ TEST(Dashpots, NoRollingLatticeRunsAtTheSpringStep) {
   ASSERT_GT(ledger.W_boundary, 0.0);
   EXPECT_LT(std::fabs(ledger.balance()), 0.01 * ledger.W_boundary)
       << "W " << ledger.W_boundary << " D_visc " << ledger.D_visc << " E " << ledger.E_strain;
+}
+
+// --- implicit moment dashpots (core/world_dashpots.cpp) ----------------------
+
+// c_theta = 1 N m s/rad on a 5 mm disc at the springs' step (C dt / I > 2,
+// which no explicit step survives): with the dashpot solved for, the step
+// is the springs', nothing is raised, and the steady rate is T / c
+// exactly, the viscous moment of a steady rotation kept whole.
+TEST(ImplicitDashpots, AStiffMomentDashpotKeepsTheSpringStepAndItsSteadyMoment) {
+  const double c = 1.0, torque = 0.01;  // N m s/rad, N m
+  auto plain = driven_pair(0.0, torque, 0.0, Stiff::kImplicit);
+  plain->step();
+  auto w = driven_pair(c, torque, 0.0, Stiff::kImplicit);
+  w->step();
+  EXPECT_DOUBLE_EQ(w->dt(), plain->dt());
+  ASSERT_GT(c * w->dt() / w->bodies().inertia[1], 2.0) << "the explicit step could not carry this dashpot";
+  EXPECT_EQ(w->damped_inertia().rotational, 0);
+  w->run(200);
+  EXPECT_NEAR(w->bodies().omega[1], torque / c, 1e-12 * torque / c);
+  // The recorded contact carries the dashpot's moment: on B, -c w = -T.
+  w->record_contacts_next_step();
+  w->step();
+  ASSERT_EQ(w->recorded_contacts().size(), 1u);
+  EXPECT_NEAR(w->recorded_contacts()[0].m, -torque, 1e-12 * torque);
+}
+
+// Backward Euler of the dashpot alone, by hand: two discs pinned in place,
+// free to turn, spun +w0 and -w0/2 with no moment acting. Each step the
+// relative rate falls by 1 / (1 + c dt (1/I_A + 1/I_B)), with no change of
+// sign however stiff the dashpot, and the two turning together (I_A w_A +
+// I_B w_B) is untouched: the dashpot resists w_B - w_A only.
+TEST(ImplicitDashpots, TheRelativeRateDecaysByHandAndTheCommonRotationIsKept) {
+  WorldSettings s;
+  s.implicit_dashpots = true;
+  World w(s);
+  DiscDef a;
+  a.radius = kR;
+  a.fixed = kDofX | kDofY;
+  a.omega = 2.0;  // rad/s
+  w.add_disc(a);
+  DiscDef b = a;
+  b.position = Vec2(2.0 * kR - 1e-6, 0.0);
+  b.omega = -1.0;
+  w.add_disc(b);
+  const double c = 1.0;  // N m s/rad
+  w.set_law(LawTable<RollingFrictionLaw>(1, moment_dashpot(c)));
+  w.step();  // the first step sets dt
+  const double ia = w.bodies().inertia[0], ib = w.bodies().inertia[1];
+  const double momentum = ia * w.bodies().omega[0] + ib * w.bodies().omega[1];
+  const double factor = 1.0 / (1.0 + c * w.dt() * (1.0 / ia + 1.0 / ib));
+  ASSERT_LT(factor, 0.2) << "a dashpot the explicit step could not carry";
+  double rel = w.bodies().omega[1] - w.bodies().omega[0];
+  for (int i = 0; i < 5; ++i) {
+    w.step();
+    const double now = w.bodies().omega[1] - w.bodies().omega[0];
+    EXPECT_NEAR(now, factor * rel, 1e-9 * std::fabs(rel));
+    rel = now;
+    EXPECT_NEAR(ia * w.bodies().omega[0] + ib * w.bodies().omega[1], momentum, 1e-12 * std::fabs(momentum));
+  }
+}
+
+// The cap: B driven by T above the moment limit mu_theta r f_n against a
+// fixed A. The contact holds at the limit, never beyond, so B spins up
+// at (T - limit) / I, as by hand.
+TEST(ImplicitDashpots, TheCapHoldsTheTotalMoment) {
+  const double c = 1.0, mu_theta = 1e-3;  // N m s/rad, -
+  const double limit = mu_theta * kR * 250.0;  // N m: f_n = k_n * 1 um = 250 N
+  const double torque = 3.0 * limit;           // N m
+  auto w = driven_pair(c, torque, 0.0, Stiff::kImplicit, mu_theta);
+  w->run(50);
+  const double w0 = w->bodies().omega[1];
+  w->record_contacts_next_step();
+  w->step();
+  const double inertia = w->bodies().inertia[1];
+  EXPECT_NEAR(w->bodies().omega[1] - w0, (torque - limit) / inertia * w->dt(), 1e-9 * torque / inertia * w->dt());
+  ASSERT_EQ(w->recorded_contacts().size(), 1u);
+  EXPECT_NEAR(w->recorded_contacts()[0].m, -limit, 1e-9 * limit);
+}
+
+// 003's no-rolling patch with the moment dashpots solved for: the step is
+// the one without rolling dashpots (c_r's tiny share aside: at least half of
+// it), every rate stays finite, and the energy budget closes within 1%.
+TEST(ImplicitDashpots, NoRollingLatticeRunsAtTheSpringStepAndTheLedgerCloses) {
+  auto free_dashpots = dashpot_lattice(0.0, Stiff::kImplicit);
+  free_dashpots->step();
+  auto w = dashpot_lattice(1.0, Stiff::kImplicit);
+  w->track_work(true);
+  EnergyLedger ledger;
+  for (int i = 0; i < 3000; ++i) {
+    w->step();
+    ledger.add(w->step_work());
+  }
+  ::testing::Test::RecordProperty("dt", std::to_string(w->dt()));
+  ::testing::Test::RecordProperty("dt_without_rolling_dashpots", std::to_string(free_dashpots->dt()));
+  ::testing::Test::RecordProperty("balance_over_work", std::to_string(ledger.balance() / ledger.W_boundary));
+  ::testing::Test::RecordProperty("cg_iterations_per_step",
+                                  std::to_string(static_cast<double>(w->profile().dashpot_iterations) / 3000.0));
+  EXPECT_GE(w->dt(), 0.5 * free_dashpots->dt());
+  EXPECT_EQ(w->damped_inertia().rotational, 0);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(w->bodies().size()); ++i) ASSERT_TRUE(std::isfinite(w->bodies().omega[i]));
+  ASSERT_GT(ledger.W_boundary, 0.0);
+  EXPECT_GT(ledger.D_visc, 0.0);
+  EXPECT_LT(std::fabs(ledger.balance()), 0.01 * ledger.W_boundary)
+      << "W " << ledger.W_boundary << " D_visc " << ledger.D_visc << " E " << ledger.E_strain;
+}
+
+// Where the explicit step carries the dashpot (c_theta = 0.01: C dt / I ~
+// 0.1), explicit and implicit are two first-order schemes of one equation:
+// after the same compression of the patch at the same step their rates
+// agree to a few per cent of the largest rate, and the wall's force to 1%.
+TEST(ImplicitDashpots, AgreesWithTheExplicitDashpotWhereBothAreStable) {
+  const double dt = 3.5e-6;  // s, below the step both estimate (3.75e-6 s with the dashpot counted)
+  auto explicit_w = dashpot_lattice(0.01, Stiff::kSetStep, dt);
+  auto implicit_w = dashpot_lattice(0.01, Stiff::kImplicit, dt);
+  explicit_w->run(2000);
+  implicit_w->run(2000);
+  double w_max = 0.0, diff = 0.0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(explicit_w->bodies().size()); ++i) {
+    w_max = std::max(w_max, std::fabs(explicit_w->bodies().omega[i]));
+    diff = std::max(diff, std::fabs(explicit_w->bodies().omega[i] - implicit_w->bodies().omega[i]));
+  }
+  ::testing::Test::RecordProperty("max_rate_difference_over_max_rate", std::to_string(diff / w_max));
+  ASSERT_GT(w_max, 0.0);
+  EXPECT_LT(diff, 0.05 * w_max);
+  const double fe = explicit_w->walls().force[1].y(), fi = implicit_w->walls().force[1].y();
+  EXPECT_NEAR(fi, fe, 0.01 * std::fabs(fe));
+}
+
+TEST(ImplicitDashpots, AndScaledInertiaTogetherAreRefused) {
+  WorldSettings s;
+  s.implicit_dashpots = true;
+  s.scale_damped_inertia = true;
+  try {
+    World w(s);
+    FAIL() << "accepted both";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("world.implicit_dashpots"), std::string::npos) << e.what();
+  }
 }

@@ -50,7 +50,7 @@ bool contains(const std::string& s, const std::string& word) { return s.find(wor
 // diagnosis, every reported figure is finite, and no chosen step exceeds
 // the estimate.
 TEST(StabilityScenes, EachIsStableOrStopsWithADiagnosis) {
-  ASSERT_EQ(outcomes().size(), 12u);
+  ASSERT_EQ(outcomes().size(), 13u);
   for (const SceneOutcome& o : outcomes()) {
     SCOPED_TRACE(o.name);
     EXPECT_TRUE(o.stable() || (o.stopped && !o.diagnosis.empty())) << o.diagnosis;
@@ -77,7 +77,7 @@ TEST(StabilityScenes, EachIsStableOrStopsWithADiagnosis) {
 
 TEST(StabilityScenes, TheRunnableScenesRunStablyAtTheEstimatedStep) {
   for (const char* name : {"walls 1e13", "membrane discs", "k_n contrast", "rolling arm", "rolling springs",
-                           "003 dashpots (", "003 dashpots, scaled", "local damping 0", "local damping 0.99", "clumps of 3"}) {
+                           "003 dashpots (", "003 dashpots, scaled", "003 dashpots, implicit", "local damping 0", "local damping 0.99", "clumps of 3"}) {
     const SceneOutcome& o = scene(name);
     SCOPED_TRACE(o.name);
     EXPECT_TRUE(o.stable()) << o.diagnosis;
@@ -102,6 +102,10 @@ TEST(StabilityScenes, TheRunnableScenesRunStablyAtTheEstimatedStep) {
   EXPECT_FALSE(contains(scene("003 dashpots (").diagnosis, "raised inertia")) << scene("003 dashpots (").diagnosis;
   EXPECT_TRUE(contains(scene("003 dashpots, scaled").diagnosis, "raised inertia"))
       << scene("003 dashpots, scaled").diagnosis;
+  // Implicit: nothing raised, and the row says how it was solved.
+  const SceneOutcome& implicit = scene("003 dashpots, implicit");
+  EXPECT_FALSE(contains(implicit.diagnosis, "raised inertia")) << implicit.diagnosis;
+  EXPECT_TRUE(contains(implicit.diagnosis, "solved implicitly")) << implicit.diagnosis;
 }
 
 TEST(StabilityScenes, ADiscInAWallStopsBeforeTheFirstStepNamingTheWall) {

@@ -82,6 +82,12 @@ void run_tracked(SceneOutcome& o, const SceneSize& size, const std::function<Sce
           << format_number("%.3g", d.max_mass_factor);
       notes.push_back(m.str());
     }
+    if (w->settings().implicit_dashpots && w->profile().steps > 0)
+      notes.push_back("moment dashpots solved implicitly (core/world_dashpots.cpp) at dt = " +
+                      format_number("%.3g", w->dt()) + " s, " +
+                      format_number("%.3g", static_cast<double>(w->profile().dashpot_iterations) /
+                                                static_cast<double>(w->profile().steps)) +
+                      " solver iterations a step");
     for (const std::string& n : notes) o.diagnosis += (o.diagnosis.empty() ? "" : "; ") + n;
   } catch (const InputError& e) {
     stop("invalid input: ", e);

@@ -286,12 +286,16 @@ void stiff_rolling(SceneOutcome& o, const SceneSize& n) {
 // Table 1's contacts (k_n 2.5e8, k_s 2e8 N/m, damping ratios 0.02,
 // friction 0.5, platens too) on 5 mm discs, no local damping: dashpots
 // the springs' step cannot carry. By default they shorten the step; with
-// world.scale_damped_inertia (`scale`) the step stays the springs' and the
-// bodies get their inertia raised (core/world_time_step.cpp, "Dashpots").
-void dashpots_003(SceneOutcome& o, const SceneSize& n, bool scale) {
+// world.scale_damped_inertia the step stays the springs' and the bodies get
+// their inertia raised (core/world_time_step.cpp, "Dashpots"); with
+// world.implicit_dashpots the step stays the springs' and the moment
+// dashpots are solved for (core/world_dashpots.cpp).
+enum class StiffDashpots { kSetStep, kScale, kImplicit };
+void dashpots_003(SceneOutcome& o, const SceneSize& n, StiffDashpots how) {
   run_tracked(o, n, [&] {
     WorldSettings ws;
-    ws.scale_damped_inertia = scale;
+    ws.scale_damped_inertia = how == StiffDashpots::kScale;
+    ws.implicit_dashpots = how == StiffDashpots::kImplicit;
     auto grain = contact<RollingFrictionLaw>(2.5e8, 2e8, kFriction);
     grain.normal.beta = grain.tangential.beta = 0.02;
     grain.rolling = {1e8, 1.0, 1.0, 2.5, 1.0, 1.0};
@@ -425,9 +429,11 @@ std::vector<Scene> stability_scenes() {
       {"rolling arm eta = 1e-3 m on 0.6-1 mm discs", "001's largest eta, Iwashita-Oda", long_rolling_arm},
       {"rolling springs k_r = 1e4 k_s Rbar^2", "very stiff rolling resistance (rrlinear)", stiff_rolling},
       {"003 dashpots (Table 2, no rolling)", "c_r, c_theta = 1 on 5 mm discs; the dashpots set the step (default)",
-       [](SceneOutcome& o, const SceneSize& n) { dashpots_003(o, n, false); }},
+       [](SceneOutcome& o, const SceneSize& n) { dashpots_003(o, n, StiffDashpots::kSetStep); }},
       {"003 dashpots, scaled inertia", "the same with world.scale_damped_inertia: the springs' step",
-       [](SceneOutcome& o, const SceneSize& n) { dashpots_003(o, n, true); }},
+       [](SceneOutcome& o, const SceneSize& n) { dashpots_003(o, n, StiffDashpots::kScale); }},
+      {"003 dashpots, implicit", "the same with world.implicit_dashpots: the springs' step",
+       [](SceneOutcome& o, const SceneSize& n) { dashpots_003(o, n, StiffDashpots::kImplicit); }},
       {"local damping 0", "no damping but friction", [](SceneOutcome& o, const SceneSize& n) { local_damping(o, n, 0.0); }},
       {"local damping 0.99", "damping close to 1", [](SceneOutcome& o, const SceneSize& n) { local_damping(o, n, 0.99); }},
       {"clumps of 3 nearly coincident pebbles", "pebble centres 1e-3 r apart", coincident_pebbles},

@@ -29,6 +29,10 @@ WorldSettings read_world(CaseReader& r) {
   // explicit reference); on: the step stays the springs' and those bodies'
   // inertia is raised (core/world.h, README.md "Dashpots and the time step").
   w.scale_damped_inertia = r.boolean("world.scale_damped_inertia", false);
+  // On: the rolling moment's absolute dashpot (contact.c_theta, contact.
+  // rolling_viscosity) is integrated implicitly and the step stays the
+  // springs' (core/world_dashpots.cpp).
+  w.implicit_dashpots = r.boolean("world.implicit_dashpots", false);
   return w;
 }
 

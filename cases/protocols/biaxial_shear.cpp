@@ -382,6 +382,17 @@ nlohmann::json BiaxialRun::shear_summary(Shearing& sh) {
                  "off for numbers to report\n",
                  static_cast<long long>(track.raised.translational), static_cast<long long>(track.raised.rotational),
                  track.raised.max_mass_factor, track.raised.max_inertia_factor);
+  if (world_.settings().implicit_dashpots) {
+    // How the moment dashpots were solved, over the whole run (core/world_dashpots.cpp).
+    const StepProfile& p = world_.profile();
+    const double steps = static_cast<double>(std::max<std::int64_t>(p.steps, 1));
+    j["implicit_dashpots"] = {
+        {"rows_per_step", static_cast<double>(p.dashpot_rows) / steps},
+        {"held_at_cap_share", p.dashpot_rows > 0 ? static_cast<double>(p.dashpot_rows_held) / static_cast<double>(p.dashpot_rows) : 0.0},
+        {"solves_per_step", static_cast<double>(p.dashpot_passes) / steps},
+        {"iterations_per_step", static_cast<double>(p.dashpot_iterations) / steps},
+        {"seconds", p.implicit_dashpots}};
+  }
   j["steps"] = world_.step_index();
   j["shear_steps"] = world_.step_index() - sh.start_step;
   j["dt"] = world_.dt();

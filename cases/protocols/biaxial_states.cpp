@@ -236,6 +236,8 @@ void BiaxialRun::check_state_fits(const nlohmann::json& saved, const std::string
   if (cw.scale_damped_inertia != w.scale_damped_inertia)
     differs("world.scale_damped_inertia", cw.scale_damped_inertia ? "true" : "false",
             w.scale_damped_inertia ? "true" : "false");
+  if (cw.implicit_dashpots != w.implicit_dashpots)
+    differs("world.implicit_dashpots", cw.implicit_dashpots ? "true" : "false", w.implicit_dashpots ? "true" : "false");
   number("world (skin)", cw.skin, w.skin);
   number("world (dt_interval)", cw.dt_interval, w.dt_interval);
   number("world (max_move_ratio)", cw.max_move_ratio, w.max_move_ratio);
