@@ -87,9 +87,9 @@ struct WorldSettings {
   // Dashpots the explicit step cannot carry (C dt / m > 0.5, 003 Table 2's
   // rolling dashpots): false (default) shortens the step to carry them;
   // true keeps the springs' step and raises those bodies' mass or inertia
-  // instead (density scaling, world_time_step.cpp "Dashpots"). Scaling
-  // changes the answer: 003's no-rolling lattice peaks 34% lower in q than
-  // with the short step (README.md "Dashpots and the time step").
+  // instead (density scaling, world_time_step.cpp "Dashpots"): the body's
+  // inertia changes, in motions as fast as the step (README.md "Dashpots
+  // and the time step").
   bool scale_damped_inertia = false;
   // The rolling moment's absolute dashpot (003's c_theta, Iwashita-Oda's
   // C_r) integrated implicitly instead (core/world_dashpots.cpp): the step

@@ -14,8 +14,10 @@
 // rotation of the disc, also the ones the dashpots do not resist: the
 // dashpot acts on w_B - w_A only, and a region turning as one (the mode
 // the tangential springs and the contact moments drive) is not damped by it
-// at all. Raised inertia moved 003's no-rolling peak by -34%. So the
-// dashpot moments are solved for together: with leapfrog's
+// at all. (On 003's no-rolling lattice raised inertia still peaks within
+// 0.4% of the explicit step's q, and costs less; README.md "Dashpots and
+// the time step".) Here the dashpot moments are solved for together: with
+// leapfrog's
 //   I_i (w_i' - w_i) / dt = tau_i + sum over i's rows of (+-) dash,
 //   dash = -c (w_B' - w_A')   (the moment on B, -dash on A)
 // (tau_i: every other moment of the step, springs, contact forces, loads),

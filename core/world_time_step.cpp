@@ -67,12 +67,7 @@ constexpr double kMaxDampingPerStep = 0.5;  // -, C dt / m
 // With WorldSettings::scale_damped_inertia the dashpots do not shorten the
 // step; instead, a body whose C dt / m would exceed kMaxDampingPerStep is
 // integrated with the mass (inertia) raised to C dt / kMaxDampingPerStep.
-// It is not the default because it changes the answer where it matters:
-// 003's perfect no-rolling lattice at I = 1e-3 to 4% strain peaks at
-// q = 1.86 MPa (0.48% strain) with the inertia raised x20.5, and at
-// 2.81 MPa (0.79%) with the explicit step (README.md "Dashpots and the time
-// step"), although the reasoning it rests on says it should not: the
-// dashpot force is still C v, exact for motion slower than the step (a
+// The dashpot force is still C v, exact for motion slower than the step (a
 // quasi-static test's: the viscous resistance to a steady rate is
 // unchanged), and the raised body's
 // relaxation time m'/C = dt / kMaxDampingPerStep is still far below any
@@ -83,7 +78,12 @@ constexpr double kMaxDampingPerStep = 0.5;  // -, C dt / m
 // the step can carry (C dt / m <= 0.5: damping ratios below ~0.3) is
 // integrated exactly as before. Energy: the integrator's kinetic energy
 // uses the raised masses, so the ledger balances as before. A small-step
-// run (world.dt) raises nothing: it is the explicit reference.
+// run (world.dt) raises nothing: it is the explicit reference. 003's
+// perfect no-rolling lattice peaks within 0.4% of the explicit step's q
+// scaled (README.md "Dashpots and the time step"; 34% lower, as this said
+// before, was records too sparse to see the peak).
+// With WorldSettings::implicit_dashpots the moment dashpots the implicit
+// phase takes (core/world_dashpots.cpp) are left out of the sums.
 double World::estimate_critical_dt() {
   auto rotational = [](double kn, double ks, double kr, const Vec2& l, const Vec2& n) {
     const double ln = l.dot(n), lxn = cross(l, n);

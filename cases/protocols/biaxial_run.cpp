@@ -150,11 +150,14 @@ double BiaxialRun::area() const { return polygon_area(outline()); }
 
 // --- control -------------------------------------------------------------------
 
-double BiaxialRun::platen_stress() const {
+double BiaxialRun::platen_force() const {
   const Walls& w = world_.walls();
+  return 0.5 * (w.force[static_cast<std::size_t>(box().top)].y() - w.force[static_cast<std::size_t>(box().bottom)].y());
+}
+
+double BiaxialRun::platen_stress() const {
   const double width = area() / (y_top() - y_bottom());
-  return 0.5 * (w.force[static_cast<std::size_t>(box().top)].y() - w.force[static_cast<std::size_t>(box().bottom)].y()) /
-         (width * world_.settings().thickness);
+  return platen_force() / (width * world_.settings().thickness);
 }
 
 double BiaxialRun::wall_lateral_stress() const {

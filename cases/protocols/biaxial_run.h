@@ -51,6 +51,7 @@ class BiaxialRun {
   double lateral_pressure() const { return p_lateral_; }
   // Target of the preparation servos (the confining stress unless changed).
   void set_target_stress(double s) { target_ = s; }
+  double platen_force() const;   // N, the mean of the two platens' axial forces (compression > 0)
   double platen_stress() const;
 
   // Preparation stages in order: a state saved at the end of one resumes

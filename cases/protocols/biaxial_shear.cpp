@@ -118,7 +118,23 @@ struct BiaxialRun::Shearing {
   ShearTrack track;
   double axial = 0.0;            // -, axial strain now
   std::int64_t start_step = 0;   // the step index at the first shearing step
+  // The platens' mean axial force every step and at the records: a peak
+  // the records miss (one every output.record_every steps) shows as the
+  // first above the second (peak_between_records in shear_summary).
+  double platen_force_peak = 0.0;           // N, every step
+  double platen_force_peak_strain = 0.0;    // -
+  double platen_force_peak_recorded = 0.0;  // N, at the records
 };
+
+namespace {
+
+// A record interval whose records see a platen force peak this much below
+// the every-step one is reported (summary.json peak_between_records) and
+// warned about: the peak of series.csv and summary.json is then too low by
+// about as much. 1%: issue 14's "within 1% of converged".
+constexpr double kPeakMissedShare = 0.01;  // -
+
+}  // namespace
 
 nlohmann::json BiaxialRun::shear() {
   Shearing sh(c_, opts_);
@@ -208,6 +224,7 @@ SeriesRow BiaxialRun::series_row(const State& s, double axial, const EnergyLedge
 // One record (contacts recorded at this step): a row of series.csv with
 // the outputs' columns, and the track.
 void BiaxialRun::record(Shearing& sh) {
+  sh.platen_force_peak_recorded = std::max(sh.platen_force_peak_recorded, platen_force());
   const State s = measure();
   sh.last = s;
   std::vector<double> row = series_values(series_row(s, sh.axial, sh.ledger), c_.energy);
@@ -289,6 +306,10 @@ void BiaxialRun::shear_steps(Shearing& sh) {
     current_rate_ = (world_.walls().vel[static_cast<std::size_t>(box().bottom)].y() -
                      world_.walls().vel[static_cast<std::size_t>(box().top)].y()) /
                     h0_;
+    if (const double f = platen_force(); f > sh.platen_force_peak) {
+      sh.platen_force_peak = f;
+      sh.platen_force_peak_strain = sh.axial;
+    }
     if (rec) record(sh);
     if (world_.step_index() % kProgressEverySteps == 0) {
       std::ostringstream m;
@@ -327,6 +348,20 @@ nlohmann::json BiaxialRun::shear_summary(Shearing& sh) {
                {"stress_ratio", track.peak_ratio},
                {"axial_strain_at_peak_stress_ratio", track.peak_ratio_strain}};
   j["residual"] = {{"q", res_q}, {"stress_ratio", res_ratio}, {"porosity", res_por}, {"rows", tail.size()}};
+  // Did the records see the peak? The platens' force is known every step.
+  const double missed = sh.platen_force_peak > 0.0 ? 1.0 - sh.platen_force_peak_recorded / sh.platen_force_peak : 0.0;
+  j["peak_between_records"] = {{"platen_force_peak_n", sh.platen_force_peak},
+                               {"axial_strain", sh.platen_force_peak_strain},
+                               {"platen_force_peak_recorded_n", sh.platen_force_peak_recorded},
+                               {"missed_share", missed},
+                               {"missed", missed > kPeakMissedShare}};
+  if (missed > kPeakMissedShare)
+    std::fprintf(stderr,
+                 "warning: the records missed the peak: the platens' axial force peaked at %.4g N (axial strain "
+                 "%.3g%%) between records, %.3g%% above the highest recorded (%.4g N), so the peak in series.csv "
+                 "and summary.json is low by about as much; lower output.record_every (now %lld steps)\n",
+                 sh.platen_force_peak, 100.0 * sh.platen_force_peak_strain, 100.0 * missed / (1.0 - missed),
+                 sh.platen_force_peak_recorded, static_cast<long long>(c_.output.record_every));
   j["initial"] = {{"porosity", s0.porosity}, {"coordination", s0.coordination}, {"sxx", s0.stress.sigma(0, 0)},
                   {"syy", s0.stress.sigma(1, 1)}, {"width", s0.width}, {"height", s0.height}};
   j["final"] = {{"porosity", last.porosity},
@@ -373,13 +408,13 @@ nlohmann::json BiaxialRun::shear_summary(Shearing& sh) {
                          {"bodies_inertia_raised", track.raised.rotational},
                          {"max_mass_factor", track.raised.max_mass_factor},
                          {"max_inertia_factor", track.raised.max_inertia_factor}};
-  // Scaling changes the answer (README.md "Dashpots and the time step"):
-  // say so where the user looks, not only in the summary.
+  // Scaling changes the bodies' inertia (README.md "Dashpots and the time
+  // step"): say so where the user looks, not only in the summary.
   if (track.raised.translational > 0 || track.raised.rotational > 0)
     std::fprintf(stderr,
                  "warning: world.scale_damped_inertia raised the mass of %lld and the inertia of %lld bodies (up to "
-                 "x%.3g and x%.3g) to keep the springs' step: the answer differs from the explicit step's; leave it "
-                 "off for numbers to report\n",
+                 "x%.3g and x%.3g) to keep the springs' step: check the answer against world.implicit_dashpots or "
+                 "the explicit step before reporting it\n",
                  static_cast<long long>(track.raised.translational), static_cast<long long>(track.raised.rotational),
                  track.raised.max_mass_factor, track.raised.max_inertia_factor);
   if (world_.settings().implicit_dashpots) {
