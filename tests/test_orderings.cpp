@@ -1,6 +1,6 @@
 // The orderings a paper states, checked on cases small enough for CI
 // (issue 13, deliverable 6): 001's on the quick case, 003's on a small
-// lattice, 000's and 004's on 300 grains. 001 §4.1, Fig. 4: "raising the eta value
+// lattice, 000's, 002's and 004's on 300 grains. 001 §4.1, Fig. 4: "raising the eta value
 // results in an obvious increase of the peak stress ratio of the disc
 // samples", with "increasing dilatancy", and the axial strain at the peak
 // "also increases with the increasing eta value for disc samples". The
@@ -184,4 +184,25 @@ TEST(PaperOrderings, RollingResistanceRaisesTheUndrainedStrength_004) {
   RecordProperty("peak_q_UR0_Pa", std::to_string(ur0));
   RecordProperty("peak_q_UR5_Pa", std::to_string(ur5));
   EXPECT_GT(ur5, ur0);
+}
+
+// 002 Figs. 5 and 10 (p0 = 100 kPa, dense, mu_r from 0 to 1): a larger
+// mu_r is stronger, at constant volume in q and drained in the peak
+// stress ratio. 002's 2D analogue at 300 grains (the shipped 2,000 in a
+// square scaled by sqrt(300/2000)), to 5% axial strain, mu_r = 0 and 0.3.
+TEST(PaperOrderings, RollingResistanceRaisesTheStrength_002) {
+  SKIP_IF_SANITIZED();
+  auto run = [](const std::string& file) {
+    return run_small("seed002/" + file, {"specimen.count=300", "specimen.width=0.0048", "specimen.height=0.0048",
+                                         "shear.axial_strain=0.05", "fields.strains=[0.01]"});
+  };
+  const SmallRun cv0 = run("mu_r_0.0_cv_dense_p100.toml"), cv3 = run("mu_r_0.3_cv_dense_p100.toml");
+  const SmallRun dr0 = run("mu_r_0.0_drained_dense_p100.toml"), dr3 = run("mu_r_0.3_drained_dense_p100.toml");
+  auto ratio = [](const SmallRun& r) { return r.summary.at("peak").at("stress_ratio").get<double>(); };
+  RecordProperty("cv_peak_q_mu_r_0_Pa", std::to_string(cv0.peak_q()));
+  RecordProperty("cv_peak_q_mu_r_0.3_Pa", std::to_string(cv3.peak_q()));
+  RecordProperty("drained_peak_ratio_mu_r_0", std::to_string(ratio(dr0)));
+  RecordProperty("drained_peak_ratio_mu_r_0.3", std::to_string(ratio(dr3)));
+  EXPECT_GT(cv3.peak_q(), cv0.peak_q());
+  EXPECT_GT(ratio(dr3), ratio(dr0));
 }
