@@ -87,6 +87,17 @@ std::unique_ptr<World> dashpot_lattice(double c_rolling, Stiff how, double dt = 
   return w;
 }
 
+// `steps` steps with the energy bookkeeping on, and their ledger.
+EnergyLedger tracked_steps(World& w, int steps) {
+  w.track_work(true);
+  EnergyLedger ledger;
+  for (int i = 0; i < steps; ++i) {
+    w.step();
+    ledger.add(w.step_work());
+  }
+  return ledger;
+}
+
 }  // namespace
 
 // c_theta = 1 N m s/rad on a 5 mm disc (003 Table 2, "no rolling"): I / c =
@@ -141,12 +152,7 @@ TEST(Dashpots, ASmallStepRaisesNothingAndReachesTheSameRate) {
 // dashpot (D_visc) and the (raised) kinetic energy, to round-off.
 TEST(Dashpots, TheLedgerClosesWithRaisedInertia) {
   auto w = driven_pair(1.0, 0.01);
-  w->track_work(true);
-  EnergyLedger ledger;
-  for (int i = 0; i < 4000; ++i) {
-    w->step();
-    ledger.add(w->step_work());
-  }
+  const EnergyLedger ledger = tracked_steps(*w, 4000);
   ASSERT_GT(w->damped_inertia().rotational, 0);
   ASSERT_GT(ledger.W_boundary, 0.0);
   EXPECT_NEAR(ledger.D_visc / ledger.W_boundary, 1.0, 0.01);
@@ -162,12 +168,7 @@ TEST(Dashpots, NoRollingLatticeRunsAtTheSpringStep) {
   auto free_dashpots = build(0.0);
   free_dashpots->step();
   auto w = build(1.0);
-  w->track_work(true);
-  EnergyLedger ledger;
-  for (int i = 0; i < 3000; ++i) {
-    w->step();
-    ledger.add(w->step_work());
-  }
+  const EnergyLedger ledger = tracked_steps(*w, 3000);
   // The figures the closing notes quote, kept in the test's XML record.
   ::testing::Test::RecordProperty("dt", std::to_string(w->dt()));
   ::testing::Test::RecordProperty("dt_without_rolling_dashpots", std::to_string(free_dashpots->dt()));
@@ -266,12 +267,7 @@ TEST(ImplicitDashpots, NoRollingLatticeRunsAtTheSpringStepAndTheLedgerCloses) {
   auto free_dashpots = dashpot_lattice(0.0, Stiff::kImplicit);
   free_dashpots->step();
   auto w = dashpot_lattice(1.0, Stiff::kImplicit);
-  w->track_work(true);
-  EnergyLedger ledger;
-  for (int i = 0; i < 3000; ++i) {
-    w->step();
-    ledger.add(w->step_work());
-  }
+  const EnergyLedger ledger = tracked_steps(*w, 3000);
   ::testing::Test::RecordProperty("dt", std::to_string(w->dt()));
   ::testing::Test::RecordProperty("dt_without_rolling_dashpots", std::to_string(free_dashpots->dt()));
   ::testing::Test::RecordProperty("balance_over_work", std::to_string(ledger.balance() / ledger.W_boundary));

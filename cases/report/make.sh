@@ -1,8 +1,10 @@
 #!/bin/sh
 # Runs every run of cases/report/runs.txt that has no summary.json yet into
 # $OUT (default out/report_runs), two at a time, then writes the report to
-# cases/report/. About 4 hours on two cores (the no-rolling and rolling-
-# resistance-2 cases run at a step 15-21 times smaller than free rolling).
+# cases/report/ and 002's critical-state lines to cases/report/csl/. About
+# 3 hours on two cores (001's five full-size runs a quarter of an hour,
+# 003's cases with the implicit moment dashpots minutes each, 002's thirty
+# about 40 minutes of one core).
 set -eu
 cd "$(dirname "$0")/../.."
 OUT=${OUT:-out/report_runs}
@@ -28,6 +30,13 @@ dirs=$(cut -d'|' -f1 "$OUT/list" | sed "s|^|$OUT/|")
 # the cases as shipped (no --set but a shorter strain) are kept beside it, in strips/.
 # shellcheck disable=SC2086
 $BIN report $dirs --out cases/report --strips none --title "shearband: the seed papers' biaxial studies, run on two cores"
+# 002: one critical-state line per mu_r (002 Eq. 8, power form, p_a =
+# 100 kPa) through the six end states of that mu_r's runs.
+mkdir -p cases/report/csl
+for m in 0.0 0.1 0.3 0.5 1.0; do
+  # shellcheck disable=SC2046
+  $BIN csl $(ls -d "$OUT"/s002_mu_r_${m}_*/) --form power --out "cases/report/csl/seed002_mu_r_${m}.json" > /dev/null
+done
 mkdir -p cases/report/strips
 grep -E '[|]$|[|]--set shear.axial_strain=[0-9.]*$' "$OUT/list" | cut -d'|' -f1 | while read -r name; do
   f="$OUT/$name/figures/effective_strain_strip.png"
