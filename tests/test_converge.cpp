@@ -215,6 +215,11 @@ TEST(Converge, ErrorsAgainstAReferenceRun) {
   EXPECT_NEAR(e.strain_at_peak, 0.5, 1e-12);
   EXPECT_NEAR(e.residual_stress_ratio, 0.25, 1e-12);
   EXPECT_NEAR(e.curve_l2, 0.5, 1e-12);
+  EXPECT_TRUE(std::isnan(e.band_angle_deg)) << "neither found a band";
+  run.band_angle_deg = 62.5, ref.band_angle_deg = 60.0;  // deg
+  EXPECT_NEAR(errors_against(run, ref).band_angle_deg, 2.5, 1e-12);
+  ref.band_angle_deg = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(errors_against(run, ref).band_angle_deg)) << "the reference found none";
 }
 
 // --- the analytic scenes -------------------------------------------------------

@@ -164,6 +164,8 @@ RunMeasures read_run(const fs::path& dir) {
   m.peak_stress_ratio = summary_value<double>(s, summary_file, {"peak", "stress_ratio"});
   m.strain_at_peak = summary_value<double>(s, summary_file, {"peak", "axial_strain_at_peak_stress_ratio"});
   m.residual_stress_ratio = summary_value<double>(s, summary_file, {"residual", "stress_ratio"});
+  if (const auto b = s.find("shear_band"); b != s.end() && b->contains("bands") && !(*b)["bands"].empty())
+    m.band_angle_deg = (*b)["bands"][0].at("angle_deg").get<double>();
   const CsvTable t = read_csv(series_file);
   for (const char* c : {"axial_strain", "stress_ratio"})
     if (!t.has(c)) throw CaseError(series_file.string() + ": no column '" + c + "'");
@@ -178,6 +180,7 @@ RunErrors errors_against(const RunMeasures& run, const RunMeasures& ref) {
   e.strain_at_peak = relative_error(run.strain_at_peak, ref.strain_at_peak);
   e.residual_stress_ratio = relative_error(run.residual_stress_ratio, ref.residual_stress_ratio);
   e.curve_l2 = curve_l2_difference(run.axial_strain, run.stress_ratio, ref.axial_strain, ref.stress_ratio);
+  e.band_angle_deg = std::fabs(run.band_angle_deg - ref.band_angle_deg);  // NaN if either is
   return e;
 }
 
@@ -210,7 +213,8 @@ ConvergeResult run_converge(const ConvergeOptions& o) {
 std::string converge_csv(const std::string& key, const ConvergeResult& r) {
   std::string s =
       "knob,value,wall_s,steps,dt,err_peak_stress_ratio,err_strain_at_peak,err_residual_stress_ratio,"
-      "err_curve_l2,quasi_static_ok,peak_stress_ratio,strain_at_peak,residual_stress_ratio,reference\n";
+      "err_curve_l2,quasi_static_ok,peak_stress_ratio,strain_at_peak,residual_stress_ratio,reference,"
+      "err_band_angle_deg,band_angle_deg\n";
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     const ConvergeRow& row = r.rows[i];
     const RunMeasures& m = row.measures;
@@ -220,7 +224,8 @@ std::string converge_csv(const std::string& key, const ConvergeResult& r) {
          "," + format_double(e.residual_stress_ratio) + "," + format_double(e.curve_l2) + "," +
          (m.quasi_static ? "1" : "0") + "," + format_double(m.peak_stress_ratio) + "," +
          format_double(m.strain_at_peak) + "," + format_double(m.residual_stress_ratio) + "," +
-         (i == r.reference.index ? "1" : "0") + "\n";
+         (i == r.reference.index ? "1" : "0") + "," + format_double(e.band_angle_deg) + "," +
+         format_double(m.band_angle_deg) + "\n";
   }
   return s;
 }
@@ -228,17 +233,18 @@ std::string converge_csv(const std::string& key, const ConvergeResult& r) {
 std::string converge_table(const std::string& key, const ConvergeResult& r) {
   std::string s = "reference: " + r.reference.why + "\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-12s %9s %10s %9s %8s %9s %9s %9s %9s %5s\n", key.substr(key.rfind('.') + 1).c_str(),
-                "wall_s", "steps", "dt_s", "peak", "e_peak", "e_strain", "e_resid", "e_curve", "qs");
+  std::snprintf(line, sizeof line, "%-12s %9s %10s %9s %8s %9s %9s %9s %9s %5s %8s\n", key.substr(key.rfind('.') + 1).c_str(),
+                "wall_s", "steps", "dt_s", "peak", "e_peak", "e_strain", "e_resid", "e_curve", "qs", "e_band");
   s += line;
   for (const ConvergeRow& row : r.rows) {
     const RunMeasures& m = row.measures;
     const RunErrors& e = row.errors;
-    std::snprintf(line, sizeof line, "%-12s %9.2f %10lld %9.3g %8.4f %9s %9s %9s %9s %5s\n", row.value.c_str(),
+    std::snprintf(line, sizeof line, "%-12s %9.2f %10lld %9.3g %8.4f %9s %9s %9s %9s %5s %8s\n", row.value.c_str(),
                   m.wall_s, static_cast<long long>(m.steps), m.dt, m.peak_stress_ratio,
                   format_number("%.3g", e.peak_stress_ratio).c_str(), format_number("%.3g", e.strain_at_peak).c_str(),
                   format_number("%.3g", e.residual_stress_ratio).c_str(), format_number("%.3g", e.curve_l2).c_str(),
-                  m.quasi_static ? "ok" : "no");
+                  m.quasi_static ? "ok" : "no",
+                  std::isnan(e.band_angle_deg) ? "-" : format_number("%.2g", e.band_angle_deg).c_str());
     s += line;
   }
   return s;

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,10 @@ struct RunMeasures {
   double residual_stress_ratio = 0.0;  // -, summary.json residual.stress_ratio
   std::vector<double> axial_strain;    // -, series.csv
   std::vector<double> stress_ratio;    // -, series.csv
+  // deg, the most significant band's angle to the minor principal stress
+  // direction, folded into [0, 90] (summary.json shear_band.bands[0]
+  // angle_deg); NaN when the run found none (or measured no band field).
+  double band_angle_deg = std::numeric_limits<double>::quiet_NaN();
 };
 // CaseError naming the file and key when something is missing.
 RunMeasures read_run(const std::filesystem::path& dir);
@@ -71,6 +76,9 @@ struct RunErrors {
   double strain_at_peak = 0.0;
   double residual_stress_ratio = 0.0;
   double curve_l2 = 0.0;
+  // deg, |band angle - the reference's|: an absolute difference (a band's
+  // angle has no natural scale to divide by); NaN when either has no band.
+  double band_angle_deg = std::numeric_limits<double>::quiet_NaN();
 };
 RunErrors errors_against(const RunMeasures& run, const RunMeasures& reference);
 
