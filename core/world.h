@@ -14,6 +14,9 @@
 //   contact_forces     one pass over the pairs: geometry, law, scatter
 //   bond_forces        only with bonds: bond law, broken bonds removed
 //   apply_loads        gravity and the load hook (membrane pressure, ...)
+//   implicit_dashpots  only with WorldSettings::implicit_dashpots and a law
+//                      with a moment dashpot: those dashpots' moments solved
+//                      for with the step's new rates (world_dashpots.cpp)
 //   wall_work          only while tracking work: the walls' boundary work
 //   integrate          local damping, leapfrog update, walls move
 //   update_shapes      pebble positions from the moved bodies, so that
@@ -26,7 +29,7 @@
 //   check_time_step    every dt_interval steps: re-estimate the critical step
 // What the step does is decided once at its start, in a StepContext handed
 // to the phases that branch on it (recording, energy tracking, stored
-// energy, dissipation list, damping).
+// energy, dissipation list, damping, implicit dashpots).
 //
 // Allocation: after the first step, a step allocates nothing on the heap
 // (tests/test_step_alloc.cpp counts operator new over steps of a packing
