@@ -326,5 +326,13 @@ TEST(Converge, QuickCaseLadderEndToEnd) {
   }
   RecordProperty("err_peak_1e-2", csv[2][e_peak]);
   RecordProperty("err_peak_5e-3", csv[3][e_peak]);
+  // The records are as far apart in strain at every rate: record_every
+  // scaled by I_case / I, so the three series have about as many rows
+  // (with one fixed interval the fastest would have 1/3.3 of the slowest's).
+  const double rows_slow = static_cast<double>(read_csv_text(out / "runs" / "3e-3" / "series.csv").size());
+  const double rows_fast = static_cast<double>(read_csv_text(out / "runs" / "1e-2" / "series.csv").size());
+  RecordProperty("series_rows_3e-3", std::to_string(rows_slow));
+  RecordProperty("series_rows_1e-2", std::to_string(rows_fast));
+  EXPECT_NEAR(rows_fast / rows_slow, 1.0, 0.15);
   fs::remove_all(out);
 }

@@ -56,6 +56,19 @@ CaseReader load(const std::string& case_file, const std::vector<std::string>& se
                 const std::string& value) {
   auto r = CaseReader::from_file(case_file);
   for (const auto& s : sets) r.set(s);
+  // A ladder of inertial numbers keeps the axial strain between records
+  // the case's own: output.record_every scaled by I_case / I. With a fixed
+  // interval a faster run records more strain apart, and at 0.5% of strain
+  // between records (003's lattice at I = 1e-3) the records missed the
+  // peak by 20% (cases/convergence/README.md).
+  if (knob.key == "shear.inertial_number") {
+    const auto every = r.table().at_path("output.record_every").value<std::int64_t>();
+    const auto i_case = r.table().at_path("shear.inertial_number").value<double>();
+    const auto i_run = as_number(value);
+    if (every && i_case && i_run && *i_run > 0.0)
+      r.set("output.record_every=" +
+            std::to_string(std::max<std::int64_t>(1, std::llround(static_cast<double>(*every) * *i_case / *i_run))));
+  }
   r.set(knob.key + "=" + value);
   return r;
 }
@@ -164,6 +177,8 @@ RunMeasures read_run(const fs::path& dir) {
   m.peak_stress_ratio = summary_value<double>(s, summary_file, {"peak", "stress_ratio"});
   m.strain_at_peak = summary_value<double>(s, summary_file, {"peak", "axial_strain_at_peak_stress_ratio"});
   m.residual_stress_ratio = summary_value<double>(s, summary_file, {"residual", "stress_ratio"});
+  if (const auto b = s.find("peak_between_records"); b != s.end() && b->contains("missed_share"))
+    m.peak_missed_share = (*b)["missed_share"].get<double>();
   if (const auto b = s.find("shear_band"); b != s.end() && b->contains("bands") && !(*b)["bands"].empty())
     m.band_angle_deg = (*b)["bands"][0].at("angle_deg").get<double>();
   const CsvTable t = read_csv(series_file);
@@ -214,7 +229,7 @@ std::string converge_csv(const std::string& key, const ConvergeResult& r) {
   std::string s =
       "knob,value,wall_s,steps,dt,err_peak_stress_ratio,err_strain_at_peak,err_residual_stress_ratio,"
       "err_curve_l2,quasi_static_ok,peak_stress_ratio,strain_at_peak,residual_stress_ratio,reference,"
-      "err_band_angle_deg,band_angle_deg\n";
+      "err_band_angle_deg,band_angle_deg,peak_missed_share\n";
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     const ConvergeRow& row = r.rows[i];
     const RunMeasures& m = row.measures;
@@ -225,7 +240,7 @@ std::string converge_csv(const std::string& key, const ConvergeResult& r) {
          (m.quasi_static ? "1" : "0") + "," + format_double(m.peak_stress_ratio) + "," +
          format_double(m.strain_at_peak) + "," + format_double(m.residual_stress_ratio) + "," +
          (i == r.reference.index ? "1" : "0") + "," + format_double(e.band_angle_deg) + "," +
-         format_double(m.band_angle_deg) + "\n";
+         format_double(m.band_angle_deg) + "," + format_double(m.peak_missed_share) + "\n";
   }
   return s;
 }

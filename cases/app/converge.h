@@ -63,6 +63,9 @@ struct RunMeasures {
   // direction, folded into [0, 90] (summary.json shear_band.bands[0]
   // angle_deg); NaN when the run found none (or measured no band field).
   double band_angle_deg = std::numeric_limits<double>::quiet_NaN();
+  // -, how far the highest recorded platen force fell below the every-step
+  // peak (summary.json peak_between_records.missed_share; NaN if absent).
+  double peak_missed_share = std::numeric_limits<double>::quiet_NaN();
 };
 // CaseError naming the file and key when something is missing.
 RunMeasures read_run(const std::filesystem::path& dir);
