@@ -30,12 +30,21 @@ dirs=$(cut -d'|' -f1 "$OUT/list" | sed "s|^|$OUT/|")
 # the cases as shipped (no --set but a shorter strain) are kept beside it, in strips/.
 # shellcheck disable=SC2086
 $BIN report $dirs --out cases/report --strips none --title "shearband: the seed papers' biaxial studies, run on two cores"
-# 002: one critical-state line per mu_r (002 Eq. 8, power form, p_a =
-# 100 kPa) through the six end states of that mu_r's runs.
+# 002: one critical-state line per mu_r (002 Eq. 8: the power form, p_a =
+# 100 kPa, and the log form) through the end states of that mu_r's six runs (those that
+# finished: a stopped run has a failure.json and no end state).
 mkdir -p cases/report/csl
 for m in 0.0 0.1 0.3 0.5 1.0; do
-  # shellcheck disable=SC2046
-  $BIN csl $(ls -d "$OUT"/s002_mu_r_${m}_*/) --form power --out "cases/report/csl/seed002_mu_r_${m}.json" > /dev/null
+  finished=""
+  for d in "$OUT"/s002_mu_r_${m}_*/; do
+    [ -f "$d/summary.json" ] && finished="$finished $d"
+  done
+  # shellcheck disable=SC2086
+  $BIN csl $finished --form power --out "cases/report/csl/seed002_mu_r_${m}_power.json" > /dev/null
+  # The log form too (p_ref 100 kPa): where the power form's xi runs to its
+  # bound the log form is the same line with parameters that mean something.
+  # shellcheck disable=SC2086
+  $BIN csl $finished --form log --p-ref 100000 --out "cases/report/csl/seed002_mu_r_${m}_log.json" > /dev/null
 done
 mkdir -p cases/report/strips
 grep -E '[|]$|[|]--set shear.axial_strain=[0-9.]*$' "$OUT/list" | cut -d'|' -f1 | while read -r name; do
