@@ -315,3 +315,58 @@ TEST(ImplicitDashpots, AndScaledInertiaTogetherAreRefused) {
     EXPECT_NE(std::string(e.what()).find("world.implicit_dashpots"), std::string::npos) << e.what();
   }
 }
+
+// The damped oscillation of the relative rotation, by hand: two 5 mm discs
+// pinned in place, free to turn, a moment spring k_theta and dashpot
+// c_theta between them (003 Eq. 1's rolling moment, the cap far away),
+// B spun at w0. The relative angle obeys I_eff th'' = -K th - C th'
+// (I_eff = 1 / (1/I_A + 1/I_B)), so th(t) = (w0 / w_d) exp(-z w_n t)
+// sin(w_d t). With the dashpot solved for, the run follows it over two
+// periods within 6% of the first swing at 200 steps a period, and the
+// error halves with the step (first order: backward Euler for the
+// dashpot, and the leapfrog's start).
+TEST(ImplicitDashpots, TheDampedRelativeRotationFollowsTheAnalyticSolution) {
+  const double k = 2.5, zeta = 0.1, w0 = 1.0;  // N m/rad, -, rad/s
+  auto max_error = [&](int steps_per_period, bool implicit) {
+    // Two equal discs: I_eff = I / 2 (the inertia of DiscDef's default density).
+    const double inertia = 0.5 * (2600.0 * M_PI * kR * kR) * kR * kR;  // kg m^2
+    const double i_eff = 0.5 * inertia, wn = std::sqrt(k / i_eff), c = 2.0 * zeta * std::sqrt(k * i_eff);
+    const double wd = wn * std::sqrt(1.0 - zeta * zeta), period = 2.0 * M_PI / wd;
+    WorldSettings s;
+    s.implicit_dashpots = implicit;
+    s.dt = period / steps_per_period;
+    World w(s);
+    DiscDef a;
+    a.radius = kR;
+    a.fixed = kDofX | kDofY;
+    w.add_disc(a);
+    DiscDef b = a;
+    b.position = Vec2(2.0 * kR - 1e-6, 0.0);
+    b.omega = w0;
+    w.add_disc(b);
+    RollingFrictionLaw::Params p = moment_dashpot(c);
+    p.rolling.k_theta = k;
+    w.set_law(LawTable<RollingFrictionLaw>(1, p));
+    EXPECT_NEAR(w.bodies().inertia[1], inertia, 1e-9 * inertia) << "the disc's inertia as assumed";
+    double err = 0.0;
+    for (int n = 0; n < 2 * steps_per_period; ++n) {
+      w.step();
+      const double t = w.time(), th = w.bodies().angle[1] - w.bodies().angle[0];
+      const double exact = w0 / wd * std::exp(-zeta * wn * t) * std::sin(wd * t);
+      err = std::max(err, std::fabs(th - exact));
+    }
+    return err / (w0 / wd);  // of the first swing's amplitude
+  };
+  const double coarse = max_error(200, true), fine = max_error(400, true);
+  const double coarse_explicit = max_error(200, false);
+  RecordProperty("max_error_200_steps_a_period", std::to_string(coarse));
+  RecordProperty("max_error_400_steps_a_period", std::to_string(fine));
+  RecordProperty("max_error_200_steps_a_period_explicit", std::to_string(coarse_explicit));
+  EXPECT_LT(coarse, 0.06);
+  EXPECT_GT(coarse / fine, 1.6);
+  EXPECT_LT(coarse / fine, 2.5);
+  // The explicit dashpot, stable at this step, is no closer: most of the
+  // error is the leapfrog's start (w0 taken as the rate at -dt/2), not the
+  // dashpot's update.
+  EXPECT_LT(coarse, 1.2 * coarse_explicit);
+}
