@@ -68,7 +68,9 @@ namespace {
 constexpr double kRelativeResidual = 1e-6;  // -
 constexpr int kMaxIterations = 1000;
 // Solves per step for rows reaching the cap (each one holds more rows at
-// it; a fourth is rare and its rows stay held without a fifth solve).
+// it; the rows a last solve finds beyond the cap are held without another).
+// 003's no-rolling lattice needs 1.6 a step on average, 0.7% of its rows
+// held (summary.json implicit_dashpots).
 constexpr int kMaxCapPasses = 4;
 
 }  // namespace
