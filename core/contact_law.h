@@ -103,9 +103,8 @@ struct ContactOutput {
   double fr = 0.0;  // N, rolling friction force: the generalised force conjugate to the rolling velocity (003);
                     // 0 when the law puts it in ft (acts_tangentially)
   bool sliding = false;  // the Coulomb limit is active
-  // With ContactInput::implicit_moment_dashpot: the moment dashpot the
-  // implicit phase adds to m (0: none), and the cap on |m + its moment|.
-  double m_dashpot = 0.0;  // N m s/rad
+  // The cap on |m + the moment dashpot's moment| (laws with a moment
+  // dashpot: ContactInput::implicit_moment_dashpot leaves it out of m).
   double m_limit = 0.0;    // N m
 };
 
@@ -245,8 +244,7 @@ struct RollingResult {
   double fr = 0.0;            // N, rolling friction force, conjugate to v_r (003; see rolling_laws.h)
   double work_plastic = 0.0;  // J, dissipated by the plastic parts this step
   double work_visc = 0.0;     // J, dissipated by the dashpots this step
-  double m_dashpot = 0.0;     // N m s/rad, the moment dashpot left out of m (ContactInput::implicit_moment_dashpot)
-  double m_limit = 0.0;       // N m, the cap on |m + the dashpot's moment| (then)
+  double m_limit = 0.0;       // N m, the cap on |m + the moment dashpot's moment| (laws with moment_dashpot)
 };
 
 struct NoRolling {
@@ -323,7 +321,6 @@ struct ContactLaw {
     if constexpr (Rolling::kActive) {
       const auto r = Rolling::eval(p.rolling, h.rolling, n.fn, in);
       out.m = r.m;
-      out.m_dashpot = r.m_dashpot;
       out.m_limit = r.m_limit;
       // A rolling part may put its force at the contact point instead
       // (RollingFrictionRolling's f_r_tangential: 003 Eq. 1, f_t = f_s +

@@ -98,10 +98,7 @@ struct IwashitaOdaRolling {
     const double c_r = in.implicit_moment_dashpot ? 0.0 : p.c_r;  // N m s/rad
     const CappedSpring c = capped_spring(m_trial, k, 0.0, -c_r * in.w_rel, limit);
     RollingResult r;
-    if (in.implicit_moment_dashpot) {
-      r.m_dashpot = p.c_r;
-      r.m_limit = limit;
-    }
+    r.m_limit = limit;
     if (c.spring != m_trial) {  // slipped (k > 0: with k = 0 the trial moment is 0)
       h.theta_el = -c.spring / k;
       r.work_plastic = -0.5 * (m_old + c.spring) * (trial - h.theta_el);
@@ -313,10 +310,7 @@ struct RollingFrictionRolling {
     h.fr = f.spring;
     h.m = m.spring;
     RollingResult r;
-    if (in.implicit_moment_dashpot) {
-      r.m_dashpot = p.c_theta;
-      r.m_limit = m_limit;
-    }
+    r.m_limit = m_limit;
     r.fr = f.total;
     r.m = m.total;
     r.work_plastic = -0.5 * (f_old + f.spring) * f.plastic - 0.5 * (m_old + m.spring) * m.plastic;

@@ -316,7 +316,6 @@ class World {
     double limit = 0.0;    // N m
     double w_old = 0.0;    // rad/s, w_B - w_A the contact loop saw (v(t - dt/2))
     double dash = 0.0;     // N m, the dashpot's moment on B, once solved
-    bool solved = true;    // in the linear solve (false: held at the cap, dash fixed)
     std::int64_t record = -1;  // its ContactRecord (records_), when recording
   };
 

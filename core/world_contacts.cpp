@@ -304,9 +304,9 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
     if constexpr (Law::kHasMomentDashpot) {
       // The moment dashpot, left to implicit_dashpots (its moment is added
       // to the bodies and the record there).
-      if (o.m_dashpot > 0.0) {
+      if (const double c_dash = Law::RollingPart::moment_dashpot(p.rolling); chunk.rows && c_dash > 0.0) {
         const std::int64_t record = kRecord ? static_cast<std::int64_t>(chunk.records->size()) - 1 : -1;
-        chunk.rows->push_back({ba, bb, o.m_dashpot, o.m, o.m_limit, in.w_rel, 0.0, true, record});
+        chunk.rows->push_back({ba, bb, c_dash, o.m, o.m_limit, in.w_rel, 0.0, record});
       }
     }
     if constexpr (kWork) {
@@ -396,9 +396,9 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
                           Vec2(0.0, 0.0)});
     }
     if constexpr (Law::kHasMomentDashpot) {
-      if (o.m_dashpot > 0.0) {
+      if (const double c_dash = Law::RollingPart::moment_dashpot(p.rolling); ctx.implicit && c_dash > 0.0) {
         const std::int64_t record = kRecord ? static_cast<std::int64_t>(records_.size()) - 1 : -1;
-        rows_.push_back({-1, static_cast<Index>(b), o.m_dashpot, o.m, o.m_limit, in.w_rel, 0.0, true, record});
+        rows_.push_back({-1, static_cast<Index>(b), c_dash, o.m, o.m_limit, in.w_rel, 0.0, record});
       }
     }
     if constexpr (kWork) {

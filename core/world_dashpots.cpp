@@ -87,9 +87,9 @@ void World::implicit_dashpots(const StepContext& ctx) {
   s.inertia_dt.resize(n);
   for (std::size_t i = 0; i < nb; ++i) {
     s.free[i] = (bodies_.fixed[i] & kDofRot) ? 0.0 : 1.0;
-    // The inertia the integrator uses (raise_damped_inertia: never with
-    // implicit dashpots, but the factors are honoured wherever they are).
-    const double inv_i = bodies_.inv_inertia[i] * (inertia_raised_ ? inv_inertia_factor_[i] : 1.0);  // 1/(kg m^2)
+    // The body's own inertia: none is raised (the World refuses
+    // scale_damped_inertia with implicit dashpots).
+    const double inv_i = bodies_.inv_inertia[i];  // 1/(kg m^2)
     s.inertia_dt[i] = s.free[i] / (inv_i * dt);
     // A fixed rotation keeps its prescribed rate; a free one starts from
     // the step without the dashpots: I w' / dt = I w / dt + tau.
@@ -103,11 +103,10 @@ void World::implicit_dashpots(const StepContext& ctx) {
   s.rc.resize(nr);
   for (std::size_t k = 0; k < nr; ++k) {
     DashpotRow& row = rows_[k];
-    row.solved = true;
     row.dash = 0.0;
     s.ra[k] = row.a >= 0 ? row.a : static_cast<Index>(nb);
     s.rb[k] = row.b;
-    s.rc[k] = row.c;
+    s.rc[k] = row.c;  // > 0 (only such rows are made); 0 once held at the cap
   }
   auto rate = [&](std::size_t k) {
     return s.x[static_cast<std::size_t>(s.rb[k])] - s.x[static_cast<std::size_t>(s.ra[k])];
@@ -118,12 +117,11 @@ void World::implicit_dashpots(const StepContext& ctx) {
     bool held = false;
     for (std::size_t k = 0; k < nr; ++k) {
       DashpotRow& row = rows_[k];
-      if (!row.solved) continue;
+      if (s.rc[k] == 0.0) continue;  // held
       const double dash = -row.c * rate(k);
       const double total = row.m_spring + dash;
       if (std::fabs(total) > row.limit) {
         // Held at the cap from here on: a known moment, out of the system.
-        row.solved = false;
         row.dash = std::clamp(total, -row.limit, row.limit) - row.m_spring;
         s.rc[k] = 0.0;
         s.rhs[static_cast<std::size_t>(s.rb[k])] += row.dash;
@@ -139,7 +137,7 @@ void World::implicit_dashpots(const StepContext& ctx) {
   ContactWork work;
   for (std::size_t k = 0; k < nr; ++k) {
     const DashpotRow& row = rows_[k];
-    profile_.dashpot_rows_held += row.solved ? 0 : 1;
+    profile_.dashpot_rows_held += s.rc[k] == 0.0 ? 1 : 0;
     bodies_.moment[static_cast<std::size_t>(row.b)] += row.dash;
     if (row.a >= 0) bodies_.moment[static_cast<std::size_t>(row.a)] -= row.dash;
     if (row.record >= 0) records_[static_cast<std::size_t>(row.record)].m += row.dash;
