@@ -58,6 +58,15 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+// The report of the runs named (folders under root), written to root/report,
+// as text.
+std::string report_of(const fs::path& root, const std::vector<std::string>& runs) {
+  ReportOptions o;
+  for (const std::string& r : runs) o.runs.push_back((root / r).string());
+  o.out = (root / "report").string();
+  return slurp(write_report(o));
+}
+
 }  // namespace
 
 TEST(Report, PaperDifferencesAndOrderingsFromTheSummaries) {
@@ -73,10 +82,7 @@ TEST(Report, PaperDifferencesAndOrderingsFromTheSummaries) {
                       {"dilates_more_than", {"set_b"}}};
   write_run(root / "run_a", "set_a", 6e6, 0.022, -0.01, ref_a);
   write_run(root / "run_b", "set_b", 4e6, 0.03, -0.02, json::object());
-  ReportOptions o;
-  o.runs = {(root / "run_a").string(), (root / "run_b").string()};
-  o.out = (root / "report").string();
-  const std::string md = slurp(write_report(o));
+  const std::string md = report_of(root, {"run_a", "run_b"});
   EXPECT_NE(md.find("## set"), std::string::npos);
   EXPECT_NE(md.find("| run_a | peak q | 5 MPa (paper Fig. 1) | 6 MPa | +20% |"), std::string::npos) << md;
   EXPECT_NE(md.find("| run_a | axial strain at peak q | 2.5 % (paper Fig. 1) | 2.2 % | -12% |"), std::string::npos)
@@ -102,10 +108,7 @@ TEST(Report, OrderingsCompareRunsMadeAtTheSameSettings) {
   write_run(root / "a03", "set_a", 3e6, 0.02, -0.01, ref, 0.3);
   write_run(root / "b05", "set_b", 4e6, 0.02, -0.01, json::object(), 0.5);
   write_run(root / "b03", "set_b", 3.5e6, 0.02, -0.01, json::object(), 0.3);
-  ReportOptions o;
-  o.runs = {(root / "a05").string(), (root / "a03").string(), (root / "b05").string(), (root / "b03").string()};
-  o.out = (root / "report").string();
-  const std::string md = slurp(write_report(o));
+  const std::string md = report_of(root, {"a05", "a03", "b05", "b03"});
   // 5 > 4 at friction 0.5: yes; 3 < 3.5 at 0.3: no (against b05 it would be 3 < 4).
   EXPECT_NE(md.find("| set_a peaks higher (q) than set_b (a05, b05) | 5e+06 against 4e+06 | yes |"), std::string::npos)
       << md;
@@ -131,10 +134,7 @@ TEST(Report, RunsAtDifferentRatesAreNotCompared) {
   }
   s["case"]["shear"] = {{"inertial_number", 1e-2}};
   std::ofstream(root / "b" / "summary.json") << s.dump(2);
-  ReportOptions o;
-  o.runs = {(root / "a").string(), (root / "b").string()};
-  o.out = (root / "report").string();
-  const std::string md = slurp(write_report(o));
+  const std::string md = report_of(root, {"a", "b"});
   EXPECT_EQ(md.find("peaks higher (q) than set_b (a, b)"), std::string::npos) << md;
   fs::remove_all(root);
 }
@@ -143,10 +143,7 @@ TEST(Report, VariantsNameTheKeyThatDiffers) {
   const fs::path root = scratch("variants");
   write_run(root / "mu05", "set_x", 5e6, 0.02, -0.01, json::object(), 0.5);
   write_run(root / "mu03", "set_x", 3e6, 0.02, -0.01, json::object(), 0.3);
-  ReportOptions o;
-  o.runs = {(root / "mu05").string(), (root / "mu03").string()};
-  o.out = (root / "report").string();
-  const std::string md = slurp(write_report(o));
+  const std::string md = report_of(root, {"mu05", "mu03"});
   EXPECT_NE(md.find("| set_x | mu05 | contact.friction = 0.5 | 5 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| set_x | mu03 | contact.friction = 0.3 | 3 |"), std::string::npos) << md;
   fs::remove_all(root);
@@ -163,10 +160,7 @@ TEST(Report, AStoppedRunIsListedWithItsDiagnosis) {
     std::ofstream p(root / "bad" / "series.csv.partial");
     p << "axial_strain,q\n0,0\n0.01,3e6\n0.02,7e6\n0.03,2e6\n";
   }
-  ReportOptions o;
-  o.runs = {(root / "good").string(), (root / "bad").string()};
-  o.out = (root / "report").string();
-  const std::string md = slurp(write_report(o));
+  const std::string md = report_of(root, {"good", "bad"});
   EXPECT_NE(md.find("| bad | 3 | 7, 2 | step 7: overlap 0.6 of the radius |"), std::string::npos) << md;
   fs::remove_all(root);
 }
