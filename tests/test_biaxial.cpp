@@ -316,6 +316,35 @@ TEST(Biaxial, HexagonalArrayFailsAtTheRigidDiscSlidingLimit) {
   }
 }
 
+// The records' peak check (summary.json peak_between_records): the 6 x 12
+// array's peak is sharp (it fails within 4e-5 of strain). Recording every
+// step, the highest recorded platen force is the every-step peak itself;
+// recording every 2000 steps, the records miss it, and the run says so.
+TEST(Biaxial, ARunWhoseRecordsMissThePeakSaysSo) {
+  std::ifstream file(std::string(SHEARBAND_SOURCE_DIR) + "/cases/verification/hex_sliding_limit.toml");
+  std::stringstream text;
+  text << file.rdbuf();
+  for (const int every : {1, 2000}) {
+    const BiaxialCase c = load(text.str(), {"output.record_every=" + std::to_string(every)});
+    BiaxialRun run(c, {out_dir("peak_records_" + std::to_string(every)), true});
+    testing::internal::CaptureStderr();
+    const auto summary = run.run(nlohmann::json::object());
+    const std::string err = testing::internal::GetCapturedStderr();
+    const auto& p = summary["peak_between_records"];
+    const double missed = p["missed_share"].get<double>();
+    RecordProperty("missed_share_every_" + std::to_string(every), std::to_string(missed));
+    if (every == 1) {
+      EXPECT_EQ(p["platen_force_peak_recorded_n"].get<double>(), p["platen_force_peak_n"].get<double>());
+      EXPECT_FALSE(p["missed"].get<bool>());
+      EXPECT_EQ(err.find("between records"), std::string::npos) << err;
+    } else {
+      EXPECT_GT(missed, 0.01);
+      EXPECT_TRUE(p["missed"].get<bool>());
+      EXPECT_NE(err.find("between records the platens' axial force rose"), std::string::npos) << err;
+    }
+  }
+}
+
 // Quasi-static or not, said (summary.json "quasi_static", a line on
 // stderr): sheared at an inertial number of 0.05 the records exceed 002's
 // quasi-static limit I < 1e-3 and the run says where; at 3e-4 it does not.

@@ -121,10 +121,9 @@ struct BiaxialRun::Shearing {
   // The platens' mean axial force every step and at the records: a peak
   // the records miss (one every output.record_every steps) shows as the
   // first above the second (peak_between_records in shear_summary).
-  double platen_force_smooth = 0.0;         // N, every step, smoothed over kPeakSmoothingSteps
-  double platen_force_peak = 0.0;           // N, its peak
+  double platen_force_peak = 0.0;           // N, every step
   double platen_force_peak_strain = 0.0;    // -
-  double platen_force_peak_recorded = 0.0;  // N, of the same smoothed force at the records
+  double platen_force_peak_recorded = 0.0;  // N, at the records
 };
 
 namespace {
@@ -133,17 +132,11 @@ namespace {
 // the every-step one is reported (summary.json peak_between_records) and
 // warned about. Where the force peaks with the stress (003's lattices) the
 // reported peak is then low by about as much: a record every 2000 steps at
-// I = 1e-3 missed 22%. Where the force still rises at the end (001's
+// I = 1e-3 missed 23%. Where the force still rises at the end (001's
 // membrane specimen, 1.5% between records at 9.4%) it is the series'
 // extremes that are missed, not the peak of summary.json; the warning says
 // both. 1%: issue 14's "within 1% of converged".
 constexpr double kPeakMissedShare = 0.01;  // -
-// The platens' force is smoothed (an exponential mean over this many steps)
-// before its peak is taken: a contact's vibration (a period of ~12 steps
-// at dt_safety 0.5) is cut tenfold, a peak the records could miss (003's
-// lattice: hundreds of steps wide) is kept. Unsmoothed, 001's membrane
-// specimen's force, still rising at 9.4%, stood 1.5% above the records.
-constexpr double kPeakSmoothingSteps = 20.0;  // steps
 
 }  // namespace
 
@@ -200,7 +193,6 @@ void BiaxialRun::begin_shear(Shearing& sh) {
   columns.insert(columns.end(), extra.begin(), extra.end());
   sh.series = SeriesWriter(opts_.out / "series.csv", columns);
   sh.last = s0;
-  sh.platen_force_smooth = platen_force();
 }
 
 SeriesRow BiaxialRun::series_row(const State& s, double axial, const EnergyLedger& ledger) const {
@@ -236,7 +228,7 @@ SeriesRow BiaxialRun::series_row(const State& s, double axial, const EnergyLedge
 // One record (contacts recorded at this step): a row of series.csv with
 // the outputs' columns, and the track.
 void BiaxialRun::record(Shearing& sh) {
-  sh.platen_force_peak_recorded = std::max(sh.platen_force_peak_recorded, sh.platen_force_smooth);
+  sh.platen_force_peak_recorded = std::max(sh.platen_force_peak_recorded, platen_force());
   const State s = measure();
   sh.last = s;
   std::vector<double> row = series_values(series_row(s, sh.axial, sh.ledger), c_.energy);
@@ -318,9 +310,8 @@ void BiaxialRun::shear_steps(Shearing& sh) {
     current_rate_ = (world_.walls().vel[static_cast<std::size_t>(box().bottom)].y() -
                      world_.walls().vel[static_cast<std::size_t>(box().top)].y()) /
                     h0_;
-    sh.platen_force_smooth += (platen_force() - sh.platen_force_smooth) / kPeakSmoothingSteps;
-    if (sh.platen_force_smooth > sh.platen_force_peak) {
-      sh.platen_force_peak = sh.platen_force_smooth;
+    if (const double f = platen_force(); f > sh.platen_force_peak) {
+      sh.platen_force_peak = f;
       sh.platen_force_peak_strain = sh.axial;
     }
     if (rec) record(sh);
