@@ -85,15 +85,36 @@ struct CappedSpring {
 // mispredicted branch costs about as much as the rest of the spring. The
 // flags and the plastic part are for the energy ledger and the records
 // only; in the plain step the compiler drops them.
+// The part after the clamps: flags, the dashpot's share, the plastic increment.
+inline CappedSpring capped_spring_from(double trial, double spring, double free_total, double total, double k,
+                                       double increment, double dash) {
+  const bool slips = spring != trial, capped = total != free_total;
+  double plastic = slips ? (k > 0.0 ? (spring - trial) / k : increment) : 0.0;
+  if (capped && !(k > 0.0)) plastic = increment;
+  return {total, spring, capped ? total - spring : dash, plastic, slips || capped};
+}
 inline CappedSpring capped_spring(double spring_old, double k, double increment, double dash, double limit) {
   const double trial = spring_old - k * increment;
   const double spring = std::min(std::max(trial, -limit), limit);  // |spring| <= limit, its sign kept
   const double free_total = spring + dash;
   const double total = std::min(std::max(free_total, -limit), limit);
-  const bool slips = spring != trial, capped = total != free_total;
-  double plastic = slips ? (k > 0.0 ? (spring - trial) / k : increment) : 0.0;
-  if (capped && !(k > 0.0)) plastic = increment;
-  return {total, spring, capped ? total - spring : dash, plastic, slips || capped};
+  return capped_spring_from(trial, spring, free_total, total, k, increment, dash);
+}
+// Two capped springs at once, one per lane of an Eigen::Array2d (003's
+// rolling force and rolling moment, RollingFrictionRolling): the same
+// numbers as capped_spring() on each (Eigen's packed min and max keep
+// std::min's and std::max's operand order, so a NaN goes through as it
+// does there), in half the clamp instructions. Measured on
+// `shearband bench --law rolling_friction`: 6% of the step.
+inline std::array<CappedSpring, 2> capped_springs(const Eigen::Array2d& spring_old, const Eigen::Array2d& k,
+                                                  const Eigen::Array2d& increment, const Eigen::Array2d& dash,
+                                                  const Eigen::Array2d& limit) {
+  const Eigen::Array2d trial = spring_old - k * increment;
+  const Eigen::Array2d spring = trial.max(-limit).min(limit);
+  const Eigen::Array2d free_total = spring + dash;
+  const Eigen::Array2d total = free_total.max(-limit).min(limit);
+  return {capped_spring_from(trial[0], spring[0], free_total[0], total[0], k[0], increment[0], dash[0]),
+          capped_spring_from(trial[1], spring[1], free_total[1], total[1], k[1], increment[1], dash[1])};
 }
 
 struct ContactOutput {
@@ -328,7 +349,10 @@ struct ContactLaw {
       // every contact of a run.
       bool at_contact = false;
       if constexpr (requires { Rolling::acts_tangentially(p.rolling); }) at_contact = Rolling::acts_tangentially(p.rolling);
-      (at_contact ? out.ft : out.fr) += r.fr;
+      if (at_contact)
+        out.ft += r.fr;
+      else
+        out.fr = r.fr;
       if constexpr (kWork) {
         work->roll += r.work_plastic;
         work->visc += r.work_visc;

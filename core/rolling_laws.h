@@ -300,13 +300,17 @@ struct RollingFrictionRolling {
   static constexpr bool kNeedsEffectiveRadius = false;
 
   static RollingResult eval(const Params& p, History& h, double fn, const ContactInput& in) {
-    const double du = in.vr * in.dt, dtheta = in.w_rel * in.dt;
+    // The force's spring in lane 0, the moment's in lane 1 (capped_springs).
+    using Lanes = Eigen::Array2d;
+    const Lanes rate(in.vr, in.w_rel);  // m/s, rad/s
+    const Lanes inc = rate * in.dt;     // m, rad
+    const double du = inc[0], dtheta = inc[1];
     const double f_old = h.fr, m_old = h.m;
-    const CappedSpring f = capped_spring(h.fr, p.k_r, du, -p.c_r * in.vr, p.mu_r * std::fabs(fn));
-    const double m_limit = p.mu_theta * in.r_min * std::fabs(fn);  // N m
+    const Lanes limit = Lanes(p.mu_r, p.mu_theta * in.r_min) * std::fabs(fn);  // N, N m
+    const double m_limit = limit[1];
     // c_theta left to the implicit phase (ContactInput::implicit_moment_dashpot).
     const double c_theta = in.implicit_moment_dashpot ? 0.0 : p.c_theta;  // N m s/rad
-    const CappedSpring m = capped_spring(h.m, p.k_theta, dtheta, -c_theta * in.w_rel, m_limit);
+    const auto [f, m] = capped_springs({h.fr, h.m}, {p.k_r, p.k_theta}, inc, -Lanes(p.c_r, c_theta) * rate, limit);
     h.fr = f.spring;
     h.m = m.spring;
     RollingResult r;

@@ -347,7 +347,7 @@ class World {
       bad_radius = r;
     }
   };
-  template <class Law, bool kPlain, bool kWork, bool kRecord>
+  template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows>
   void particle_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist,
                          ContactChunk& chunk) const;
   template <class F>

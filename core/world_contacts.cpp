@@ -132,13 +132,27 @@ void World::contact_forces(const StepContext& ctx) {
       [&](const auto& table) {
         using Law = typename std::decay_t<decltype(table)>::LawType;
         auto& h = std::get<Histories<Law>>(hist_);
-        // Eight instantiations; one is picked per step.
+        // Eight instantiations, sixteen for a law with a moment dashpot
+        // (with and without the implicit phase's rows: a loop that may push
+        // a row calls out of it, and keeps fewer values in registers for
+        // that even where it never does: 5% of the rolling-friction
+        // benchmark's step); one is picked per step.
         auto run = [&]<bool kWork, bool kRecord>() {
           auto chunk_of = [&](ContactChunk& c) {
-            if (plain_)
-              particle_contacts<Law, true, kWork, kRecord>(table, h.pp, c);
-            else
-              particle_contacts<Law, false, kWork, kRecord>(table, h.pp, c);
+            auto pass = [&]<bool kRows>() {
+              if (plain_)
+                particle_contacts<Law, true, kWork, kRecord, kRows>(table, h.pp, c);
+              else
+                particle_contacts<Law, false, kWork, kRecord, kRows>(table, h.pp, c);
+            };
+            if constexpr (Law::kHasMomentDashpot) {
+              if (c.rows)
+                pass.template operator()<true>();
+              else
+                pass.template operator()<false>();
+            } else {
+              pass.template operator()<false>();
+            }
           };
           particle_pass(chunk_of, ctx);
           wall_contacts<Law, kWork, kRecord>(table, h.pw, ctx);
@@ -158,7 +172,7 @@ void World::contact_forces(const StepContext& ctx) {
       law_);
 }
 
-template <class Law, bool kPlain, bool kWork, bool kRecord>
+template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows>
 void World::particle_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist,
                               ContactChunk& chunk) const {
   using History = typename Law::History;
@@ -211,7 +225,16 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
     // one call): n, t, overlap, and rho_a, rho_b, the distances from the
     // disc centres to the contact point.
     const double dist = std::sqrt(d2);
-    const Vec2 n = pair_normal(d, dist);
+    // A law with a rolling velocity (003's rolling friction) takes 1/d^2
+    // here: the rate of turn of the centres' line is (v_B - v_A).perp(d) /
+    // d^2, the rolling friction's force pair acts along perp(d) / d^2, and
+    // n = d dist / d^2. One division where there were two, and it starts
+    // beside the square root instead of after it: 9% of the
+    // rolling-friction benchmark's step (README.md, "Running cases").
+    [[maybe_unused]] double inv_d2 = 0.0;  // 1/m^2
+    if constexpr (Law::kNeedsRollingVelocity) inv_d2 = 1.0 / d2;
+    const Vec2 n = Law::kNeedsRollingVelocity ? (d2 > 0.0 ? Vec2(d * (dist * inv_d2)) : Vec2(1.0, 0.0))
+                                              : pair_normal(d, dist);
     const Vec2 t = perp(n);
     const double ov = contact_overlap(rs, dist);
     const double rha = contact_rho(ra, ov), rhb = contact_rho(rb, ov);
@@ -240,24 +263,19 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
     }
     in.w_rel = om[bb] - om[ba];
     in.inv_m_sum = inv_m[ba] + inv_m[bb];
-    if constexpr (Law::kHasMomentDashpot) in.implicit_moment_dashpot = chunk.rows != nullptr;
+    in.implicit_moment_dashpot = kRows;
     if constexpr (Law::RollingPart::kActive) {
       in.inv_i_sum = inv_i[ba] + inv_i[bb];
       in.r_min = std::min(ra, rb);
     }
     if constexpr (Law::RollingPart::kNeedsEffectiveRadius) in.r_eff = ra * rb / rs;
-    // 1 / dist, for the rolling velocity and the rolling friction's force
-    // pair: one division where there were two (they cost a fifth of the
-    // rolling-friction loop).
-    [[maybe_unused]] double inv_dist = 0.0;  // 1/m
     if constexpr (Law::kNeedsRollingVelocity) {
       // kinematics.h: v_r = (u_A + u_B)/2, u_A = rho_A (Omega - w_A),
       // u_B = -rho_B (Omega - w_B), Omega the rate of turn of the line of
       // the disc centres.
-      inv_dist = 1.0 / dist;
       Vec2 dv = vel[bb] - vel[ba];
       if constexpr (!kPlain) dv += cross(om[bb], Vec2(spos[b] - bpos[bb])) - cross(om[ba], Vec2(spos[a] - bpos[ba]));
-      in.vr = rolling_velocity(dv.dot(t) * inv_dist, om[ba], rha, om[bb], rhb);
+      in.vr = rolling_velocity(dv.dot(perp(d)) * inv_d2, om[ba], rha, om[bb], rhb);
     }
     const auto& p = params[mat[a] * nm + mat[b]];
     ContactWork cw;
@@ -285,10 +303,11 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
       // The rolling friction force as the generalised force of v_r
       // (rolling_laws.h): torques -/+ rho f_r / 2, and for unequal radii a
       // force pair at the disc centres.
-      const Vec2 fc = ((rha - rhb) * (0.5 * inv_dist) * o.fr) * t;  // on B's centre
+      const double half_fr = 0.5 * o.fr;  // N
+      const Vec2 fc = ((rha - rhb) * inv_d2 * half_fr) * perp(d);  // on B's centre
       fb += fc;
-      ma -= 0.5 * rha * o.fr;
-      mb += 0.5 * rhb * o.fr;
+      ma -= rha * half_fr;
+      mb += rhb * half_fr;
       if constexpr (!kPlain) {
         ma += cross(Vec2(spos[a] - bpos[ba]), Vec2(-fc));
         mb += cross(Vec2(spos[b] - bpos[bb]), fc);
@@ -301,10 +320,10 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
     if constexpr (kRecord) {
       chunk.records->push_back({a, b, contact_point(spos[a], rha, n), n, ov, o.fn, o.ft, o.m, o.sliding, bpos[bb] - bpos[ba]});
     }
-    if constexpr (Law::kHasMomentDashpot) {
+    if constexpr (kRows) {
       // The moment dashpot, left to implicit_dashpots (its moment is added
       // to the bodies and the record there).
-      if (const double c_dash = Law::RollingPart::moment_dashpot(p.rolling); chunk.rows && c_dash > 0.0) {
+      if (const double c_dash = Law::RollingPart::moment_dashpot(p.rolling); c_dash > 0.0) {
         const std::int64_t record = kRecord ? static_cast<std::int64_t>(chunk.records->size()) - 1 : -1;
         chunk.rows->push_back({ba, bb, c_dash, o.m, o.m_limit, in.w_rel, 0.0, record});
       }

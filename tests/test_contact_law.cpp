@@ -124,3 +124,47 @@ TEST(LawList, ExamplesAreInRange) {
     EXPECT_NO_THROW(L::validate(p, "")) << L::kNames[0];
   });
 }
+
+// capped_springs() (two springs in the lanes of an Eigen::Array2d, 003's
+// rolling force and moment) against capped_spring() one spring at a time:
+// the same numbers, bit for bit, in every regime (stick, slip either way,
+// the dashpot cut by the cap, no stiffness, no limit, a NaN let through),
+// with the two lanes in different regimes.
+TEST(CappedSprings, TwoLanesGiveTheOneSpringNumbers) {
+  struct Case {
+    double old, k, inc, dash, limit;
+  };
+  const double nan = std::nan("");
+  const Case cases[] = {
+      {0.2, 10.0, 0.01, 0.05, 1.0},    // stick
+      {0.9, 10.0, -0.05, 0.0, 1.0},    // slips at +limit
+      {-0.9, 10.0, 0.05, 0.0, 1.0},    // slips at -limit
+      {0.5, 1.0, 0.0, -3.0, 1.0},      // the dashpot cut by the cap
+      {0.0, 0.0, 0.3, 0.5, 0.2},       // no spring, the dashpot capped
+      {0.4, 10.0, 0.01, 0.0, 0.0},     // no limit
+      {0.1, 10.0, nan, 0.0, 1.0},      // a NaN increment goes through
+      {0.1, 10.0, 0.01, 0.0, nan},     // a NaN limit
+  };
+  auto same = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; };
+  for (const Case& x : cases)
+    for (const Case& y : cases) {
+      const auto [cx, cy] = capped_springs({x.old, y.old}, {x.k, y.k}, {x.inc, y.inc}, {x.dash, y.dash},
+                                            {x.limit, y.limit});
+      for (const auto& [lane, c] : {std::pair{cx, x}, std::pair{cy, y}}) {
+        const CappedSpring one = capped_spring(c.old, c.k, c.inc, c.dash, c.limit);
+        EXPECT_TRUE(same(lane.total, one.total)) << c.old << " " << c.inc << " " << c.limit;
+        EXPECT_TRUE(same(lane.spring, one.spring)) << c.old << " " << c.inc << " " << c.limit;
+        EXPECT_TRUE(same(lane.dash, one.dash)) << c.old << " " << c.inc << " " << c.limit;
+        EXPECT_TRUE(same(lane.plastic, one.plastic)) << c.old << " " << c.inc << " " << c.limit;
+        EXPECT_EQ(lane.capped, one.capped) << c.old << " " << c.inc << " " << c.limit;
+      }
+    }
+  // And the regimes are what the comments say (the comparison above would
+  // pass for two wrong implementations that agree).
+  const CappedSpring slip = capped_spring(0.9, 10.0, -0.05, 0.0, 1.0);
+  EXPECT_EQ(slip.spring, 1.0);
+  EXPECT_NEAR(slip.plastic, -0.04, 1e-15);  // trial 1.4: 0.4 of it over the limit, / k
+  const CappedSpring cut = capped_spring(0.5, 1.0, 0.0, -3.0, 1.0);
+  EXPECT_EQ(cut.total, -1.0);
+  EXPECT_EQ(cut.dash, -1.5);
+}
