@@ -35,6 +35,13 @@ double DissipationMap::pixel_sum() const {
   return std::accumulate(values_.begin(), values_.end(), 0.0);
 }
 
+bool DissipationMap::assign(std::span<const double> values, double outside) {
+  if (values.size() != values_.size()) return false;
+  std::copy(values.begin(), values.end(), values_.begin());
+  outside_ = outside;
+  return true;
+}
+
 void DissipationMap::clear() {
   std::fill(values_.begin(), values_.end(), 0.0);
   outside_ = 0.0;

@@ -43,6 +43,8 @@ class DissipationMap {
   double pixel_sum() const;                    // J, sum over pixels
   double total() const { return pixel_sum() + outside_; }
   void clear();
+  // The sums as a checkpoint kept them (values().size() of them; false if not).
+  bool assign(std::span<const double> values, double outside);
 
   const Vec2& origin() const { return origin_; }
   double pixel() const { return pixel_; }

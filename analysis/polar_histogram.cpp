@@ -48,6 +48,12 @@ std::vector<double> PolarAccumulator::normalised() const {
   return out;
 }
 
+bool PolarAccumulator::assign(std::span<const double> sums) {
+  if (sums.size() != sums_.size()) return false;
+  std::copy(sums.begin(), sums.end(), sums_.begin());
+  return true;
+}
+
 void PolarAccumulator::clear() {
   std::fill(sums_.begin(), sums_.end(), 0.0);
 }

@@ -38,6 +38,8 @@ class PolarAccumulator {
   // sums / mean(sums) (001 §4.4); NaN everywhere while the total is zero.
   std::vector<double> normalised() const;
   void clear();
+  // The sums as a checkpoint kept them (sectors() of them; false if not).
+  bool assign(std::span<const double> sums);
 
  private:
   std::vector<double> sums_;

@@ -22,14 +22,17 @@ add_library(shearband_cases
   specimens/scene.cpp
   # test protocols
   protocols/biaxial_case.cpp
+  protocols/biaxial_checkpoint.cpp
   protocols/biaxial_run.cpp
   protocols/biaxial_shear.cpp
   protocols/biaxial_states.cpp
   protocols/compression_case.cpp
   protocols/pressure_check.cpp
+  protocols/stop_request.cpp
   # what a run writes
   outputs/biaxial_outputs.cpp
   outputs/biaxial_series.cpp
+  outputs/checkpoint_json.cpp
   outputs/output.cpp
   outputs/outputs_bands.cpp
   outputs/outputs_csv.cpp

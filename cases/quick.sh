@@ -6,4 +6,4 @@ cd "$(dirname "$0")/.."
 . tests/deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc 2>/dev/null || echo 2)" --target shearband
-./build/release/cases/shearband run cases/quick/biaxial_membrane.toml --out out/quick "$@"
+./build/release/cases/shearband run cases/quick/biaxial_membrane.toml --out out/quick --force "$@"

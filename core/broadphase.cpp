@@ -61,6 +61,7 @@ Index Broadphase::add(const Aabb& tight, Index user) {
   fat_.emplace_back();
   tree_id_.push_back(id);
   user_.push_back(user);
+  tight_.push_back(tight);
   cache_fat_box(handle, id);
   return handle;
 }
@@ -78,9 +79,10 @@ void Broadphase::move(Index proxy, const Aabb& tight) {
   const auto h = static_cast<std::size_t>(proxy);
   const int id = tree_id_[h];
   // Zero displacement: no velocity prediction, the fat box is tight + skin.
-  // MoveProxy re-inserts when the tight box left the fat box, which
-  // left_fat_box() has established.
-  tree_->tree.MoveProxy(id, to_b2(t.lx, t.ly, t.hx, t.hy), b2Vec2(0.0f, 0.0f));
+  // MoveProxy re-inserts when the (float) tight box left the tree's box;
+  // left_fat_box() may ask a hair early, and then the tree keeps its box
+  // (returns false), and so does tight_.
+  if (tree_->tree.MoveProxy(id, to_b2(t.lx, t.ly, t.hx, t.hy), b2Vec2(0.0f, 0.0f))) tight_[h] = tight;
   cache_fat_box(proxy, id);
 }
 

@@ -73,7 +73,16 @@ class Broadphase {
   Aabb fat_box(Index proxy) const;
 
   double skin() const { return skin_; }
+  const Vec2& origin() const { return origin_; }
   Index size() const { return static_cast<Index>(fat_.size()); }
+  // The tight box the proxy's fat box was last made from (add, or a move
+  // the tree carried out), and whether it is in the tree (not removed).
+  // Adding proxies with these boxes, in handle order, to a broadphase of
+  // the same skin and origin gives every proxy the same fat box, to the
+  // bit: a checkpoint's broadphase (core/world_io.cpp) reports the same
+  // overlaps as the one it was saved from, whatever the trees' shapes.
+  const Aabb& tight_box(Index proxy) const { return tight_[static_cast<std::size_t>(proxy)]; }
+  bool in_tree(Index proxy) const { return tree_id_[static_cast<std::size_t>(proxy)] >= 0; }
 
  private:
   struct Box {
@@ -89,6 +98,7 @@ class Broadphase {
   double shrink_;                 // m, 1e-9 of the skin
   std::vector<int> tree_id_;      // Box2D proxy id, by handle
   std::vector<Index> user_;       // user id, by handle
+  std::vector<Aabb> tight_;       // m, the tight box of the fat box in the tree, by handle
   struct Tree;
   std::unique_ptr<Tree> tree_;
 };

@@ -127,7 +127,7 @@ class WorkTracker {
   // the owner's choice, set again on a restored world, and not saved.
   template <class F>
   void checkpoint_fields(F&& f) {
-    f(on_, started_, work_, prev_, prev_wall_force_, prev_wall_vel_, prev_dt_, energy_in_);
+    f(on_, started_, work_, prev_, prev_wall_force_, prev_wall_vel_, prev_dt_, energy_in_, elastic_every_, elastic_next_);
   }
   // What of a restored state does not fit a world of `bodies` bodies and
   // `walls` walls; nullptr when it all fits.

@@ -258,12 +258,12 @@ class World {
   // The controller, the load hook and the observers are code, not state:
   // the owner installs them again on the restored world.
   //
-  // Bit for bit: the order of the pair list (round-off of the force sums)
-  // and the moments proxies leave their fat boxes depend on the history of
-  // the Box2D tree, which a file cannot hold. So save() first rebuilds this
-  // world's broadphase from the current state, exactly as restore() builds
-  // the copy's (rebuild_broadphase()); from there both continue bit for bit.
-  // Contacts and their histories are kept; the rebuild changes no force.
+  // Bit for bit, and without touching this world: the file holds the pair
+  // list in its order and every broadphase proxy's tight box, from which
+  // restore() re-makes the same fat boxes (core/broadphase.h, tight_box).
+  // The Box2D tree's shape is not kept and does not matter: the pairs a
+  // query finds are added in sorted order (update_broadphase). A restored
+  // world continues as this one does, whether this one saved or not.
   void save(std::ostream& out, std::string_view owner_data = {});
   // Replace this world's state (settings included) by one written by
   // save(); installed hooks stay. Returns the owner data. InputError naming
@@ -271,9 +271,6 @@ class World {
   // truncated, corrupted, inconsistent); the header and the checksum are
   // checked before anything is changed.
   std::string restore(std::istream& in, const std::string& source = "world state");
-  // The rebuild save() does, alone: a run resumed from a state calls it
-  // where the run that wrote the state saved, to follow it bit for bit.
-  void rebuild_broadphase();
   struct Io;  // the reader and writer (world_io.cpp), a member to reach the state
 
  private:
@@ -321,6 +318,13 @@ class World {
 
   void initialize();
   void build_broadphase(double skin);
+  // A checkpoint's broadphase (world_io.cpp): proxies re-made from their
+  // tight boxes in handle order (Broadphase::tight_box), the pair list as
+  // restored.
+  void restore_broadphase(double skin, const Vec2& origin, const std::vector<Aabb>& tight,
+                          const std::vector<std::uint8_t>& in_tree);
+  // pair_set_ made afresh from the pair lists, with room for `spare` more keys.
+  void rebuild_pair_keys(std::size_t spare);
   void update_shapes();
   void update_broadphase();
   void add_candidate(Index proxy_a, Index proxy_b);

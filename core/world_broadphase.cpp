@@ -111,11 +111,7 @@ void World::build_broadphase(double skin) {
     w.proxy_owner_.push_back(-(k + 1));
     if (!w.walls_.active[static_cast<std::size_t>(k)]) w.bp_->remove(w.wall_proxy_.back());
   }
-  w.pair_set_.reset(2 * (w.pp_.size() + w.pw_.size()) + kKeysPerProxyAtBuild * static_cast<std::size_t>(w.bp_->size()));
-  for (const Pair& p : w.pp_)
-    w.pair_set_.insert(pair_key(w.shape_proxy_[static_cast<std::size_t>(p.a)], w.shape_proxy_[static_cast<std::size_t>(p.b)]));
-  for (const Pair& p : w.pw_)
-    w.pair_set_.insert(pair_key(w.wall_proxy_[static_cast<std::size_t>(p.a)], w.shape_proxy_[static_cast<std::size_t>(p.b)]));
+  w.rebuild_pair_keys(kKeysPerProxyAtBuild * static_cast<std::size_t>(w.bp_->size()));
   for (Index h = 0; h < w.bp_->size(); ++h) {
     const Index owner = w.proxy_owner_[static_cast<std::size_t>(h)];
     if (owner < 0 && !w.walls_.active[static_cast<std::size_t>(-owner - 1)]) continue;  // not in the tree
@@ -125,6 +121,24 @@ void World::build_broadphase(double skin) {
       if (o > h) w.add_candidate(h, o);
   }
   w.compact_pairs();
+}
+
+void World::restore_broadphase(double skin, const Vec2& origin, const std::vector<Aabb>& tight,
+                               const std::vector<std::uint8_t>& in_tree) {
+  bp_ = std::make_unique<Broadphase>(skin, origin);
+  for (std::size_t h = 0; h < tight.size(); ++h) {
+    bp_->add(tight[h], static_cast<Index>(h));
+    if (!in_tree[h]) bp_->remove(static_cast<Index>(h));
+  }
+  rebuild_pair_keys(kKeysPerProxyAtBuild * tight.size());
+}
+
+void World::rebuild_pair_keys(std::size_t spare) {
+  pair_set_.reset(2 * (pp_.size() + pw_.size()) + spare);
+  for (const Pair& p : pp_)
+    pair_set_.insert(pair_key(shape_proxy_[static_cast<std::size_t>(p.a)], shape_proxy_[static_cast<std::size_t>(p.b)]));
+  for (const Pair& p : pw_)
+    pair_set_.insert(pair_key(wall_proxy_[static_cast<std::size_t>(p.a)], shape_proxy_[static_cast<std::size_t>(p.b)]));
 }
 
 // --- phases --------------------------------------------------------------
@@ -198,6 +212,10 @@ void World::update_broadphase() {
   for (Index h : moved_) {
     query_buf_.clear();
     bp_->query(h, query_buf_);
+    // In handle order, not the tree's: the tree's shape depends on its
+    // history, which a checkpoint does not keep (World::save); the order
+    // of the pair list sets the round-off of the force sums.
+    std::sort(query_buf_.begin(), query_buf_.end());
     for (Index o : query_buf_)
       if (o != h) add_candidate(h, o);
   }
@@ -246,11 +264,7 @@ void World::compact_pairs() {
             [this](const Pair& p) { return shape_proxy_[static_cast<std::size_t>(p.b)]; }, true);
       },
       hist_);
-  pair_set_.reset(2 * (pp_.size() + pw_.size()) + kKeySetSpare);
-  for (const Pair& p : pp_)
-    pair_set_.insert(pair_key(shape_proxy_[static_cast<std::size_t>(p.a)], shape_proxy_[static_cast<std::size_t>(p.b)]));
-  for (const Pair& p : pw_)
-    pair_set_.insert(pair_key(wall_proxy_[static_cast<std::size_t>(p.a)], shape_proxy_[static_cast<std::size_t>(p.b)]));
+  rebuild_pair_keys(kKeySetSpare);
   added_since_compact_ = 0;
   need_compact_ = false;
 }

@@ -31,16 +31,24 @@
 //           time, step, broadphase skin (0 before the first step), then
 //           (since version 2) inertia_raised and the per-body factors of
 //           the integration masses and inertias (vectors; world_time_step.cpp)
+//     BRPH  (since version 5) the broadphase: origin, every proxy's
+//           tight box (lo, hi vectors) and in-tree flag by handle, the
+//           proxy owners, the shapes' and walls' proxies, the proxies
+//           moved but not yet queried, need_compact, added_since_compact
+//     PROF  (since version 5) the profile's counts (steps, proxies moved,
+//           pairs added, compactions, the implicit dashpots' counts)
 //     WORK  the energy bookkeeping (core/work_tracker.h,
 //           WorkTracker::checkpoint_fields): tracking on, started,
 //           StepWork, the previous step's forces per body (PrevForces) and
-//           per wall, prev_dt, energy_in
+//           per wall, prev_dt, energy_in, (since version 5) whether the
+//           stored energy is summed every step and at the next
 //     LOAD  Loads (the external loads of the last step)
 //     OWNR  the owner's bytes
-// Not saved: the hooks (code), the profile, the contacts recorded for
-// output (recorded_step() is -1 after a restore), the implicit dashpots'
-// rows and solver vectors (made afresh every step), and the Box2D tree,
-// which is rebuilt (see world.h, save()).
+// Not saved: the hooks (code), the profile's seconds, the contacts
+// recorded for output (recorded_step() is -1 after a restore), the
+// implicit dashpots' rows and solver vectors (made afresh every step), and
+// the Box2D tree's shape: restore() makes a tree whose proxies have the
+// saved fat boxes (world.h, save()), so its queries find the same pairs.
 //
 // Every struct is written through a structured binding that names all of
 // its members (fields() below): a member added to any of them breaks the
@@ -69,20 +77,27 @@ namespace sb {
 struct World::Io {
   using PairT = Pair;
 
+  // The broadphase as the file holds it (BRPH): the proxies' tight boxes
+  // and whether each is in the tree, by handle.
+  struct Proxies {
+    Vec2 origin{0.0, 0.0};              // m
+    std::vector<Vec2> lo, hi;            // m
+    std::vector<std::uint8_t> in_tree;  // 0/1
+  };
   template <class A>
-  static void state(A& a, World& w, double& skin, std::string& owner);
+  static void state(A& a, World& w, double& skin, Proxies& proxies, std::string& owner);
   template <std::size_t I = 0>
   static void emplace_law(World& w, std::size_t index);
   template <class R>
-  static void validate(World& w, const R& r, double skin);
+  static void validate(World& w, const R& r, double skin, const Proxies& proxies);
   static void build_broadphase(World& w, double skin);
 };
 
 namespace {
 
 constexpr char kMagic[8] = {'\x89', 'S', 'B', 'W', 'O', 'R', 'L', 'D'};
-constexpr std::uint32_t kVersion = 4;  // 2: the raised-inertia factors in STEP; 3: rolling_friction's f_r_tangential in LAW;
-                                       // 4: implicit_dashpots in SETT
+constexpr std::uint32_t kVersion = 5;  // 2: the raised-inertia factors in STEP; 3: rolling_friction's f_r_tangential in LAW;
+                                       // 4: implicit_dashpots in SETT; 5: BRPH and PROF
 constexpr std::size_t kHeaderBytes = 32;
 
 std::uint64_t fnv1a(std::string_view bytes) {
@@ -336,7 +351,7 @@ bool sizes_are(std::size_t n, const V&... v) {
 // --- the state, visited in file order by the writer and the reader ----------
 
 template <class A>
-void World::Io::state(A& a, World& w, double& skin, std::string& owner) {
+void World::Io::state(A& a, World& w, double& skin, Proxies& proxies, std::string& owner) {
   a.begin("SETT");
   a(w.settings_);
   a.end();
@@ -385,6 +400,18 @@ void World::Io::state(A& a, World& w, double& skin, std::string& owner) {
   all(a, w.inertia_raised_, w.inv_mass_factor_, w.inv_inertia_factor_);
   a.end();
 
+  a.begin("BRPH");
+  all(a, proxies.origin, proxies.lo, proxies.hi, proxies.in_tree, w.proxy_owner_, w.shape_proxy_, w.wall_proxy_,
+      w.moved_, w.need_compact_, w.added_since_compact_);
+  a.end();
+
+  // The profile's counts (not its seconds): the summary reports per-step
+  // figures from them (biaxial_shear.cpp, "implicit_dashpots").
+  a.begin("PROF");
+  all(a, w.profile_.steps, w.profile_.proxies_moved, w.profile_.pairs_added, w.profile_.compactions,
+      w.profile_.dashpot_iterations, w.profile_.dashpot_rows, w.profile_.dashpot_rows_held, w.profile_.dashpot_passes);
+  a.end();
+
   a.begin("WORK");
   w.work_.checkpoint_fields([&a](auto&... f) { all(a, f...); });
   a.end();
@@ -411,7 +438,7 @@ void World::Io::emplace_law(World& w, std::size_t index) {
 // What a file that passed its checksum may still get wrong (a writer bug,
 // a hand-made file): every index the step follows must be in range.
 template <class R>
-void World::Io::validate(World& w, const R& r, double skin) {
+void World::Io::validate(World& w, const R& r, double skin, const Proxies& px) {
   auto bad = [&r](const std::string& why) { r.fail("inconsistent state: " + why); };
   try {
     World probe(w.settings_);
@@ -493,6 +520,34 @@ void World::Io::validate(World& w, const R& r, double skin) {
   if (const char* why = w.work_.mismatch(nb, nw)) bad(why);
   if (w.initialized_ && !(w.dt_ > 0.0 && std::isfinite(w.dt_) && skin > 0.0 && std::isfinite(skin)))
     bad("a running world needs dt > 0 and a broadphase skin > 0");
+  // The broadphase: one proxy per shape and per wall, each owned by what
+  // points at it, boxes finite; none before the first step.
+  const std::size_t np = px.lo.size();
+  if (!w.initialized_ && (np != 0 || !w.proxy_owner_.empty() || !w.moved_.empty()))
+    bad("broadphase proxies listed before the first step");
+  if (w.initialized_) {
+    if (!sizes_are(np, px.hi, px.in_tree, w.proxy_owner_) || w.shape_proxy_.size() != ns || w.wall_proxy_.size() != nw)
+      bad("the broadphase proxies do not match the shapes and walls");
+    auto handle_ok = [np](Index h) { return h >= 0 && static_cast<std::size_t>(h) < np; };
+    for (std::size_t i = 0; i < ns; ++i)
+      if (!handle_ok(w.shape_proxy_[i]) || w.proxy_owner_[static_cast<std::size_t>(w.shape_proxy_[i])] != static_cast<Index>(i))
+        bad("shape " + std::to_string(i) + ": its broadphase proxy is out of range or not its own");
+    for (std::size_t i = 0; i < nw; ++i)
+      if (!handle_ok(w.wall_proxy_[i]) ||
+          w.proxy_owner_[static_cast<std::size_t>(w.wall_proxy_[i])] != -static_cast<Index>(i) - 1)
+        bad("wall " + std::to_string(i) + ": its broadphase proxy is out of range or not its own");
+    for (std::size_t h = 0; h < np; ++h) {
+      if (px.in_tree[h] > 1) bad("proxy " + std::to_string(h) + ": in_tree is not 0 or 1");
+      if (!(px.lo[h].allFinite() && px.hi[h].allFinite() && (px.lo[h].array() <= px.hi[h].array()).all()))
+        bad("proxy " + std::to_string(h) + ": its box is not finite or not ordered");
+    }
+    for (const Index h : w.moved_)
+      if (!handle_ok(h)) bad("a moved proxy is out of range");
+    for (const Pair& p : w.pp_)
+      if (!px.in_tree[static_cast<std::size_t>(w.shape_proxy_[static_cast<std::size_t>(p.a)])] ||
+          !px.in_tree[static_cast<std::size_t>(w.shape_proxy_[static_cast<std::size_t>(p.b)])])
+        bad("a particle pair refers to a shape out of the broadphase");
+  }
 }
 
 // A fresh Box2D tree from the current state, built the way initialize()
@@ -507,21 +562,21 @@ void World::Io::build_broadphase(World& w, double skin) { w.build_broadphase(ski
 
 // --- the public functions ------------------------------------------------------
 
-void World::rebuild_broadphase() {
-  if (!initialized_) return;  // the first step builds it
-  if (shapes_dirty_) {        // what step() would do first
-    update_shapes();
-    shapes_dirty_ = false;
-  }
-  Io::build_broadphase(*this, bp_->skin());
-}
-
 void World::save(std::ostream& out, std::string_view owner_data) {
-  rebuild_broadphase();
   Writer a;
   double skin = bp_ ? bp_->skin() : 0.0;
+  Io::Proxies proxies;
+  if (bp_) {
+    proxies.origin = bp_->origin();
+    for (Index h = 0; h < bp_->size(); ++h) {
+      proxies.lo.push_back(bp_->tight_box(h).lo);
+      proxies.hi.push_back(bp_->tight_box(h).hi);
+      proxies.in_tree.push_back(bp_->in_tree(h) ? 1 : 0);
+    }
+  }
+  // The profile's counts go into the file; the seconds are this process's.
   std::string owner(owner_data);
-  Io::state(a, *this, skin, owner);
+  Io::state(a, *this, skin, proxies, owner);
   Writer head;
   head.bytes.append(kMagic, sizeof kMagic);
   head.raw(kVersion, 4);
@@ -570,10 +625,12 @@ std::string World::restore(std::istream& in, const std::string& source) {
   // half-filled, to be discarded).
   Reader r(payload, source);
   double skin = 0.0;
+  Io::Proxies proxies;
   std::string owner;
-  Io::state(r, *this, skin, owner);
+  profile_.reset();
+  Io::state(r, *this, skin, proxies, owner);
   r.finish();
-  Io::validate(*this, r, skin);
+  Io::validate(*this, r, skin, proxies);
 
   excluded_ = PairSet{};
   if (!bonds_.a.empty() || !manual_excluded_.empty()) {
@@ -584,16 +641,13 @@ std::string World::restore(std::istream& in, const std::string& source) {
   records_.clear();
   recorded_step_ = -1;
   dissipation_.clear();
-  profile_.reset();
   bp_.reset();
-  shape_proxy_.clear();
-  wall_proxy_.clear();
-  proxy_owner_.clear();
-  moved_.clear();
   pair_set_ = PairSet{};
-  need_compact_ = false;
-  added_since_compact_ = 0;
-  if (initialized_) Io::build_broadphase(*this, skin);
+  if (initialized_) {
+    std::vector<Aabb> tight(proxies.lo.size());
+    for (std::size_t h = 0; h < tight.size(); ++h) tight[h] = {proxies.lo[h], proxies.hi[h]};
+    restore_broadphase(skin, proxies.origin, tight, proxies.in_tree);
+  }
   return owner;
 }
 

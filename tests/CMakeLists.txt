@@ -46,3 +46,9 @@ if(SHEARBAND_RENDER)
            COMMAND sh ${PROJECT_SOURCE_DIR}/tests/check_render_off.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(Render.OffBuildLinksNeitherOSMesaNorLibpng PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# A real run killed with SIGTERM and resumed gives the run left alone
+# (issue 16; the in-process cuts are tests/test_resume.cpp).
+add_test(NAME Resume.ARealRunKilledAndResumedGivesTheSameOutputs
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/test_resume_kill.sh $<TARGET_FILE:shearband> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Resume.ARealRunKilledAndResumedGivesTheSameOutputs PROPERTIES SKIP_RETURN_CODE 77)

@@ -10,6 +10,7 @@ shearband_test(test_cases
   test_sample_random.cpp
   test_quick_case.cpp
   test_outputs_bands.cpp
+  test_resume.cpp
   LIBS shearband_cases)
 # `shearband converge` (issue 14): error measures, knob and reference rules,
 # the scenes' observed orders, a small ladder of the quick case.

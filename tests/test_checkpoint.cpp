@@ -274,11 +274,11 @@ TEST(Checkpoint, RestoredWorldSavesTheSameBytesAndUnstartedWorldsWork) {
   EXPECT_EQ(saved(*restored(once)), once);
 }
 
-// save() rebuilds the broadphase, which must change no force: against a
-// twin that was never saved, the next step's contacts agree to round-off
-// (the histories came through: without them the tangential forces would be
-// zero).
-TEST(Checkpoint, RebuildKeepsContactsAndHistories) {
+// Saving changes nothing: a world saved mid-run, a twin never saved and
+// the world restored from the save go on bit for bit alike (the tree of
+// the restored copy has another shape, its proxies the same fat boxes;
+// pairs a query finds are added in handle order).
+TEST(Checkpoint, SavingChangesNothingAndTheCopyFollowsTheTwin) {
   WorldSettings s;
   s.gravity = Vec2(0.0, -200.0);  // m/s^2: a pile in a few thousand steps
   World a(s), twin(s);
@@ -287,26 +287,18 @@ TEST(Checkpoint, RebuildKeepsContactsAndHistories) {
     w->set_law(LawTable<LinearLaw>(1, linear(1e6, 1e6, 0.5, 0.1)));
     w->run(1500);
   }
-  saved(a);
-  a.record_contacts_next_step();
+  ASSERT_GT(a.profile().proxies_moved, 100);
+  auto copy = restored(saved(a));
+  const std::int64_t moved_before = twin.profile().proxies_moved;
+  run_both(a, twin, 900);
+  ASSERT_GT(twin.profile().proxies_moved - moved_before, 20);  // the broadphase worked after the save
+  for (int i = 0; i < 900; ++i) copy->step();
+  copy->record_contacts_next_step();
   twin.record_contacts_next_step();
-  a.step();
+  copy->step();
   twin.step();
-  auto sorted = [](std::vector<ContactRecord> r) {
-    std::sort(r.begin(), r.end(), [](const auto& x, const auto& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-    return r;
-  };
-  const auto ra = sorted(a.recorded_contacts()), rt = sorted(twin.recorded_contacts());
-  ASSERT_EQ(ra.size(), rt.size());
-  int sheared = 0;
-  for (std::size_t k = 0; k < ra.size(); ++k) {
-    ASSERT_EQ(ra[k].a, rt[k].a);
-    ASSERT_EQ(ra[k].b, rt[k].b);
-    EXPECT_NEAR(ra[k].fn, rt[k].fn, 1e-9 * std::fabs(rt[k].fn) + 1e-12);
-    EXPECT_NEAR(ra[k].ft, rt[k].ft, 1e-9 * std::fabs(rt[k].ft) + 1e-12);
-    sheared += std::fabs(rt[k].ft) > 1e-6;
-  }
-  EXPECT_GT(sheared, 20);
+  expect_same_state(*copy, twin);
+  EXPECT_EQ(copy->profile().steps, twin.profile().steps);  // the counts came through (PROF)
 }
 
 // Bad files: each is an InputError naming the source and the problem.

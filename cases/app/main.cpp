@@ -1,5 +1,7 @@
 // shearband: command-line front end.
 //   shearband run <case.toml> --out <dir> [--set section.key=value ...] [--quiet]
+//                 [--checkpoint-every <steps>|<N>min|<N>s] [--force]
+//   shearband resume <out-dir> [--quiet]
 //   shearband check <case.toml> [--set ...]
 //   shearband render <out-dir>
 //   shearband bench [--threads N] [--n N] [--steps S] [--law none|<contact.law>]
@@ -21,13 +23,18 @@
 #include "cases/input/case_reader.h"
 #include "cases/outputs/biaxial_outputs.h"
 #include "cases/outputs/output.h"
+#include "cases/protocols/biaxial_run.h"
+#include "cases/protocols/stop_request.h"
 #include "core/errors.h"
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace {
 
@@ -35,6 +42,60 @@ sb::cases::CaseReader load(const std::string& file, const std::vector<std::strin
   auto r = sb::cases::CaseReader::from_file(file);
   for (const auto& s : sets) r.set(s);
   return r;
+}
+
+std::string file_text(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// --checkpoint-every: a step count, or a wall interval "<N>min" / "<N>s".
+void parse_checkpoint_every(const std::string& v, sb::cases::RunOptions& o) {
+  auto number = [&v](std::size_t end) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(v.substr(0, end), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != end || !(x > 0.0) || !std::isfinite(x))
+      throw sb::cases::CaseError("--checkpoint-every " + v + ": give a step count (e.g. 50000) or a wall time (10min, 600s)");
+    return x;
+  };
+  if (v.size() > 3 && v.ends_with("min")) {
+    o.checkpoint_every_s = 60.0 * number(v.size() - 3);
+  } else if (v.size() > 1 && v.ends_with("s")) {
+    o.checkpoint_every_s = number(v.size() - 1);
+  } else {
+    const double steps = number(v.size());
+    if (steps != std::floor(steps) || steps > 1e15)
+      throw sb::cases::CaseError("--checkpoint-every " + v + ": a step count is a whole number");
+    o.checkpoint_every_steps = static_cast<std::int64_t>(steps);
+  }
+}
+
+// Run (or resume) a case: a failure leaves failure.json beside the
+// previous results; a stop on request says how to resume.
+int run_and_report(sb::cases::CaseReader& r, const sb::cases::RunOptions& opts) {
+  const std::string out = opts.out.string();
+  try {
+    sb::cases::run_case(r, opts);
+    if (!opts.quiet) std::fprintf(stderr, "done: %s/series.csv, %s/summary.json\n", out.c_str(), out.c_str());
+    return 0;
+  } catch (const sb::cases::StopRequested& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 4;
+  } catch (const std::exception& e) {
+    nlohmann::json f{{"error", e.what()}, {"case", opts.source.name}};
+    try {
+      sb::cases::write_json(opts.out / "failure.json", f);
+    } catch (...) {
+    }
+    throw;
+  }
 }
 
 }  // namespace
@@ -51,6 +112,17 @@ int main(int argc, char** argv) {
   run->add_option("--out,-o", out_dir, "output directory")->required();
   run->add_option("--set", sets, "override a value: section.key=value (repeatable)");
   run->add_flag("--quiet,-q", quiet, "no progress on stderr");
+  std::string checkpoint_every;
+  bool force = false;
+  run->add_option("--checkpoint-every", checkpoint_every,
+                  "write <out>/checkpoint.bin every so many shearing steps (50000) or wall time (10min, 600s), and at "
+                  "each preparation stage's end; SIGINT/SIGTERM always write one");
+  run->add_flag("--force", force, "write over another run's results in --out");
+
+  std::string resume_dir;
+  auto* resume = app.add_subcommand("resume", "continue a run stopped by a signal (or killed) from its checkpoint");
+  resume->add_option("out", resume_dir, "output directory of the stopped run")->required()->check(CLI::ExistingDirectory);
+  resume->add_flag("--quiet,-q", quiet, "no progress on stderr");
 
   auto* check = app.add_subcommand("check", "validate a case file without running it");
   check->add_option("case", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
@@ -137,18 +209,22 @@ int main(int argc, char** argv) {
     if (*run) {
       auto r = load(case_file, sets);
       sb::cases::RunOptions opts{out_dir, quiet};
-      try {
-        const auto summary = sb::cases::run_case(r, opts);
-        if (!quiet) std::fprintf(stderr, "done: %s/series.csv, %s/summary.json\n", out_dir.c_str(), out_dir.c_str());
-      } catch (const std::exception& e) {
-        // Keep the previous results; say what happened beside them.
-        nlohmann::json f{{"error", e.what()}, {"case", case_file}};
-        try {
-          sb::cases::write_json(std::filesystem::path(out_dir) / "failure.json", f);
-        } catch (...) {
-        }
-        throw;
-      }
+      if (!checkpoint_every.empty()) parse_checkpoint_every(checkpoint_every, opts);
+      opts.source = {case_file, file_text(case_file), sets};
+      sb::cases::refuse_used_out(out_dir, force);
+      sb::cases::install_stop_handlers();
+      return run_and_report(r, opts);
+    } else if (*resume) {
+      const sb::cases::ResumeSource src = sb::cases::read_checkpoint_source(resume_dir);
+      auto r = sb::cases::CaseReader::from_string(src.source.text, src.source.name);
+      for (const auto& s : src.source.sets) r.set(s);
+      sb::cases::RunOptions opts{resume_dir, quiet};
+      opts.checkpoint_every_steps = src.checkpoint_every_steps;
+      opts.checkpoint_every_s = src.checkpoint_every_s;
+      opts.source = src.source;
+      opts.resume_from = sb::cases::checkpoint_file(resume_dir);
+      sb::cases::install_stop_handlers();
+      return run_and_report(r, opts);
     } else if (*check) {
       auto r = load(case_file, sets);
       sb::cases::check_case(r);

@@ -24,6 +24,15 @@ nlohmann::json echo_of(const CaseReader& r) {
 
 }  // namespace
 
+void refuse_used_out(const std::filesystem::path& out, bool force) {
+  if (force) return;
+  for (const char* f : {"summary.json", "series.csv", "series.csv.partial", "checkpoint.bin"})
+    if (std::filesystem::exists(out / f))
+      throw CaseError("--out " + out.string() + " holds another run's results (" + f +
+                      "): pass --force to write over them, or `shearband resume " + out.string() +
+                      "` to continue a stopped run");
+}
+
 void check_case(CaseReader& r) {
   const CaseInfo info = read_case_info(r, kKinds);
   if (info.kind == "compression") load_compression(r, info);

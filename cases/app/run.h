@@ -16,6 +16,11 @@ namespace sb::cases {
 // rejected) without running it. Throws CaseError.
 void check_case(CaseReader& reader);
 
+// An --out folder that holds another run's results (summary.json,
+// series.csv, its partial file, a checkpoint) is refused, naming the file
+// and the ways on (--force, `shearband resume`), unless `force`.
+void refuse_used_out(const std::filesystem::path& out, bool force);
+
 // Validate, then run; writes series.csv and summary.json (and the kind's
 // other outputs) to opts.out and returns the summary.
 nlohmann::json run_case(CaseReader& reader, const RunOptions& opts);

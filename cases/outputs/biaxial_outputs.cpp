@@ -18,6 +18,8 @@
 //            figures, and summary["outputs"].
 #include "cases/outputs/biaxial_outputs.h"
 
+#include "cases/outputs/checkpoint_json.h"
+
 #include "analysis/contact_stats.h"
 #include "analysis/effective_strain.h"
 #include "analysis/fabric.h"
@@ -70,6 +72,24 @@ struct BiaxialOutputs::Impl {
   nlohmann::json state_numbers = nlohmann::json::object();
 
   ~Impl() { detach(); }
+  // The accumulators' observer on the world.
+  void attach(World& w) {
+    world = &w;
+    World* wp = &w;
+    Impl* im = this;
+    w.set_dissipation_observer([im, wp](const std::vector<ContactDissipation>& d) {
+      if (wp->step_work().first) return;  // the ledger's first step counts nothing (energy_ledger.h)
+      for (const ContactDissipation& c : d) {
+        const double work = c.slip + c.roll;  // J, 001 §4.3: sliding and rolling work
+        if (im->map) im->map->add(c.point, work);
+        if (im->polar) im->polar->add(c.tangent, work);
+      }
+    });
+    // The observer is called only while work is tracked; the runner
+    // tracks it when output.energy is on, this makes sure of it (and
+    // leaves it on).
+    w.track_work(true);
+  }
   // The localisation index is recorded where the effective strain is written.
   bool localises() const { return spec->writes_states() && spec->has_field("effective_strain"); }
   void detach() {
@@ -179,21 +199,7 @@ void BiaxialOutputs::begin(World& world, const std::vector<Index>& grains, doubl
     const int ny = static_cast<int>(std::ceil((y1 - y0) / h)) + 2;
     if (spec.has_field("dissipation")) m.map.emplace(origin, h, nx, ny);
     if (spec.has_field("polar_dissipation")) m.polar.emplace(spec.sectors);
-    m.world = &world;
-    World* wp = &world;
-    Impl* im = &m;
-    world.set_dissipation_observer([im, wp](const std::vector<ContactDissipation>& d) {
-      if (wp->step_work().first) return;  // the ledger's first step counts nothing (energy_ledger.h)
-      for (const ContactDissipation& c : d) {
-        const double work = c.slip + c.roll;  // J, 001 §4.3: sliding and rolling work
-        if (im->map) im->map->add(c.point, work);
-        if (im->polar) im->polar->add(c.tangent, work);
-      }
-    });
-    // The observer is called only while work is tracked; the runner
-    // tracks it when output.energy is on, this makes sure of it (and
-    // leaves it on).
-    world.track_work(true);
+    m.attach(world);
   }
 }
 
@@ -316,6 +322,90 @@ void BiaxialOutputs::finish(const World& world, double axial_strain, nlohmann::j
     if (!b.is_null()) summary["shear_band"] = b;
   }
   summary["outputs"] = o;
+}
+
+namespace {
+
+nlohmann::json saved_state_json(const SavedState& s) {
+  nlohmann::json j = {{"snap", checkpoint::of(s.snap)}, {"walls", s.walls}, {"step", s.step}, {"q", s.q}};
+  if (s.map) j["map"] = checkpoint::of(*s.map);
+  if (s.polar) j["polar"] = checkpoint::of(*s.polar);
+  return j;
+}
+SavedState saved_state(const nlohmann::json& j) {
+  SavedState s;
+  s.snap = checkpoint::snapshot(j.at("snap"));
+  s.walls = j.at("walls").get<std::vector<std::array<double, 4>>>();
+  s.step = j.at("step").get<std::int64_t>();
+  s.q = j.at("q").get<double>();
+  if (j.contains("map")) s.map = checkpoint::dissipation_map(j.at("map"));
+  if (j.contains("polar")) s.polar = checkpoint::polar(j.at("polar"));
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json BiaxialOutputs::checkpoint() const {
+  const Impl& m = *impl_;
+  nlohmann::json j;
+  j["grains"] = m.grains;
+  j["is_grain"] = m.is_grain;
+  j["friction"] = m.friction;
+  j["grain_diameter"] = m.grain_diameter;
+  j["ref"] = checkpoint::of(m.ref);
+  j["shape_offset"] = checkpoint::of(m.shape_offset);
+  nlohmann::json nb = nlohmann::json::array();
+  for (const BodyPair& p : m.neighbours) nb.push_back({p.i, p.j});
+  j["neighbours"] = nb;
+  if (m.map) j["map"] = checkpoint::of(*m.map);
+  if (m.polar) j["polar"] = checkpoint::of(*m.polar);
+  j["next_strain"] = m.next_strain;
+  j["best_q"] = m.best_q;
+  j["last_q"] = m.last_q;
+  if (m.peak) j["peak"] = saved_state_json(*m.peak);
+  if (m.prev) j["prev"] = checkpoint::of(*m.prev);
+  nlohmann::json states = nlohmann::json::array();
+  for (const StateInfo& s : m.states)
+    states.push_back({{"tag", s.tag}, {"axial_strain", s.axial_strain}, {"step", s.step}, {"q", s.q},
+                      {"dissipated", s.dissipated}, {"bands", s.bands}});
+  j["states"] = states;
+  j["state_numbers"] = m.state_numbers;
+  return j;
+}
+
+void BiaxialOutputs::resume(World& world, const nlohmann::json& j, std::vector<Circle> regions) {
+  Impl& m = *impl_;
+  m.grains = j.at("grains").get<std::vector<Index>>();
+  m.is_grain = j.at("is_grain").get<std::vector<std::uint8_t>>();
+  const std::size_t nb = m.is_grain.size();
+  if (nb != static_cast<std::size_t>(world.bodies().size()))
+    throw std::invalid_argument("the outputs' bodies do not match the world's");
+  m.include.reset(new bool[nb]);
+  for (std::size_t k = 0; k < nb; ++k) m.include[k] = m.is_grain[k] != 0;
+  m.friction = j.at("friction").get<double>();
+  m.grain_diameter = j.at("grain_diameter").get<double>();
+  m.regions = std::move(regions);
+  m.ref = checkpoint::snapshot(j.at("ref"));
+  m.shape_offset = checkpoint::vec2s(j.at("shape_offset"));
+  m.neighbours.clear();
+  for (const auto& p : j.at("neighbours")) m.neighbours.push_back({p.at(0).get<Index>(), p.at(1).get<Index>()});
+  m.map.reset();
+  m.polar.reset();
+  if (j.contains("map")) m.map = checkpoint::dissipation_map(j.at("map"));
+  if (j.contains("polar")) m.polar = checkpoint::polar(j.at("polar"));
+  m.next_strain = j.at("next_strain").get<std::size_t>();
+  m.best_q = j.at("best_q").get<double>();
+  m.last_q = j.at("last_q").get<double>();
+  m.peak.reset();
+  m.prev.reset();
+  if (j.contains("peak")) m.peak = saved_state(j.at("peak"));
+  if (j.contains("prev")) m.prev = checkpoint::snapshot(j.at("prev"));
+  m.states.clear();
+  for (const auto& s : j.at("states"))
+    m.states.push_back({s.at("tag").get<std::string>(), s.at("axial_strain").get<double>(), s.at("step").get<std::int64_t>(),
+                        s.at("q").get<double>(), s.at("dissipated").get<bool>(), s.at("bands")});
+  m.state_numbers = j.at("state_numbers");
+  if (m.map || m.polar) m.attach(world);
 }
 
 void render_outputs(const fs::path& out_dir) {

@@ -54,6 +54,12 @@ class BiaxialOutputs {
   // its figures and numbers to the summary.
   void finish(const World& world, double axial_strain, nlohmann::json& summary);
 
+  // A run checkpoint (cases/protocols/biaxial_checkpoint.cpp): what begin()
+  // and the records so far have gathered, and taking it up again on the
+  // restored world instead of begin() (the accumulators attached to it).
+  nlohmann::json checkpoint() const;
+  void resume(World& world, const nlohmann::json& j, std::vector<Circle> regions);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

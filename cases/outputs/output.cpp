@@ -70,9 +70,40 @@ void SeriesWriter::row(const std::vector<double>& values) {
     line += format_double(values[i]);
   }
   line += '\n';
-  std::fputs(line.c_str(), file_);
-  std::fflush(file_);
+  // A full disk (or a file-size limit) stops the run here, naming the file.
+  if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0)
+    throw std::runtime_error(path_.string() + ".partial: write failed (" + std::strerror(errno) +
+                             "): the run is stopped; the files written before are intact");
   ++rows_;
+}
+
+std::uint64_t SeriesWriter::bytes_written() const {
+  if (!file_) throw std::logic_error("series writer not open");
+  const long at = std::ftell(file_);
+  if (at < 0) throw std::runtime_error(path_.string() + ".partial: " + std::strerror(errno));
+  return static_cast<std::uint64_t>(at);
+}
+
+void SeriesWriter::copy_to_final() const {
+  fs::copy_file(path_.string() + ".partial", path_, fs::copy_options::overwrite_existing);
+}
+
+SeriesWriter SeriesWriter::reopen(const fs::path& path, std::vector<std::string> columns, std::uint64_t bytes,
+                                  std::size_t rows) {
+  const fs::path tmp = path.string() + ".partial";
+  std::error_code ec;
+  const std::uintmax_t have = fs::file_size(tmp, ec);
+  if (ec || have < bytes)
+    throw std::runtime_error(tmp.string() + ": holds " + (ec ? std::string("nothing") : std::to_string(have) + " bytes") +
+                             ", the checkpoint counts " + std::to_string(bytes) + ": the series of this run is lost");
+  fs::resize_file(tmp, bytes);
+  SeriesWriter w;
+  w.path_ = path;
+  w.columns_ = std::move(columns);
+  w.rows_ = rows;
+  w.file_ = std::fopen(tmp.c_str(), "a");
+  if (!w.file_) throw std::runtime_error(tmp.string() + ": cannot open for writing: " + std::strerror(errno));
+  return w;
 }
 
 void SeriesWriter::commit() {

@@ -29,6 +29,14 @@ class SeriesWriter {
   // run is broken: it throws instead of writing it).
   void row(const std::vector<double>& values);
   void commit();
+  // For a checkpoint: the bytes written so far (rows flushed), and a copy
+  // of them as <path> (a complete table of the rows so far), the writer
+  // going on. reopen(): a writer that continues <path>.partial from a
+  // checkpoint's bytes and rows (what came after them is dropped).
+  std::uint64_t bytes_written() const;
+  void copy_to_final() const;
+  static SeriesWriter reopen(const std::filesystem::path& path, std::vector<std::string> columns, std::uint64_t bytes,
+                             std::size_t rows);
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return rows_; }
 

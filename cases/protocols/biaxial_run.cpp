@@ -28,6 +28,7 @@
 #include "analysis/stress.h"
 #include "cases/outputs/output.h"
 #include "cases/outputs/progress.h"
+#include "cases/protocols/stop_request.h"
 #include "core/controller.h"
 
 #include <algorithm>
@@ -77,7 +78,10 @@ BiaxialRun::BiaxialRun(const BiaxialCase& c, const RunOptions& opts)
     : c_(c), opts_(opts), world_(c.world), wall_start_(std::chrono::steady_clock::now()) {
   p_lateral_ = c_.pressure;
   target_ = c_.pressure;
-  if (!c_.start_from.empty()) {
+  last_checkpoint_ = wall_start_;
+  if (!opts_.resume_from.empty()) {
+    resume_checkpoint(opts_.resume_from);  // biaxial_checkpoint.cpp
+  } else if (!c_.start_from.empty()) {
     resume(c_.start_from);  // the specimen and the stages so far come from the state
   } else {
     world_.set_law(prep_friction_law());
@@ -316,6 +320,7 @@ nlohmann::json BiaxialRun::consolidate(const std::string& stage, std::int64_t mi
   int ok = 0;
   State s;
   for (;;) {
+    if (stop_requested(world_.step_index())) stop_on_request(nullptr);
     const std::int64_t done = world_.step_index() - start;
     if (done % c_.prep.check_every == 0 && done >= min_steps) {
       step_recording();
@@ -406,16 +411,20 @@ nlohmann::json BiaxialRun::run(const nlohmann::json& echo) {
   } else {
     lateral_ = Lateral::kWalls;
   }
-  world_.update_law(c_.law);
-  world_.set_local_damping(c_.world.local_damping);
+  if (shear_resume_.is_null()) {  // a checkpoint's world was saved with them
+    world_.update_law(c_.law);
+    world_.set_local_damping(c_.world.local_damping);
+  }
   nlohmann::json summary = shear();
   summary["stages"] = stages;
   summary["case"] = echo;
   if (!specimen_.report.is_null()) summary["specimen"] = specimen_.report;
-  if (resumed_ != Stage::kNone) summary["start_from"] = {{"file", c_.start_from}, {"stage", stage_name(resumed_)}};
+  if (!c_.start_from.empty()) summary["start_from"] = {{"file", c_.start_from}, {"stage", stage_name(resumed_)}};
   if (!saved_states_.empty()) summary["states"] = saved_states_;
   summary["wall_s"] = wall_time();
   write_json(opts_.out / "summary.json", summary);
+  // Finished: nothing is left to resume.
+  std::filesystem::remove(checkpoint_file(opts_.out));
   return summary;
 }
 

@@ -83,6 +83,17 @@ class BiaxialRun {
   nlohmann::json shear_summary(Shearing& sh);
   nlohmann::json quasi_static_report(const ShearTrack& track) const;
 
+  // Run checkpoints (biaxial_checkpoint.cpp; the shearing part's state in
+  // biaxial_shear.cpp): written at stage ends and while shearing, taken up
+  // by `shearband resume`.
+  bool checkpointing() const { return opts_.checkpoint_every_steps > 0 || opts_.checkpoint_every_s > 0.0; }
+  bool checkpoint_due(std::int64_t shear_steps_done) const;
+  void write_checkpoint(const nlohmann::json* shear);
+  void resume_checkpoint(const std::filesystem::path& file);
+  [[noreturn]] void stop_on_request(const nlohmann::json* shear);
+  nlohmann::json shear_state(const Shearing& sh) const;
+  void restore_shear(Shearing& sh, const nlohmann::json& j);
+
   // Stage states (biaxial_states.cpp).
   void end_stage(Stage stage, const nlohmann::json& stages);
   nlohmann::json protocol_state(Stage stage, const nlohmann::json& stages) const;
@@ -112,7 +123,22 @@ class BiaxialRun {
   Stage resumed_ = Stage::kNone;               // the stage whose state the run started from
   nlohmann::json resumed_stages_;              // that run's stage reports
   std::vector<std::string> saved_states_;      // files written by save_state
+  Stage done_ = Stage::kNone;                  // the last preparation stage finished (for checkpoints)
+  nlohmann::json stages_done_;                 // their reports
+  nlohmann::json shear_resume_;                // a checkpoint's shearing state, taken up by shear()
+  std::chrono::steady_clock::time_point last_checkpoint_;
 };
+
+// A run checkpoint's file in an output directory, and what `shearband
+// resume` needs before the case is read (biaxial_checkpoint.cpp): the case
+// as the run resolved it and the checkpoint interval.
+std::filesystem::path checkpoint_file(const std::filesystem::path& out);
+struct ResumeSource {
+  CaseSource source;
+  std::int64_t checkpoint_every_steps = 0;
+  double checkpoint_every_s = 0.0;  // s
+};
+ResumeSource read_checkpoint_source(const std::filesystem::path& out);
 
 // Run a biaxial case (all stages, BiaxialRun::run); `echo` is the case as
 // read, for the summary.

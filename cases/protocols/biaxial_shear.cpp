@@ -5,10 +5,12 @@
 #include "analysis/critical_state.h"
 #include "analysis/series.h"
 #include "cases/outputs/biaxial_series.h"
+#include "cases/outputs/checkpoint_json.h"
 #include "cases/outputs/output.h"
 #include "cases/outputs/progress.h"
 #include "cases/outputs/state_hash.h"
 #include "cases/protocols/biaxial_run.h"
+#include "cases/protocols/stop_request.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,6 +59,24 @@ constexpr double kQuasiStaticUnbalanced = 0.05;  // -
 // How often (steps) the loop offers a progress line; the line itself comes
 // at most every output.progress_every seconds (cases/outputs/progress.h).
 constexpr std::int64_t kProgressEverySteps = 512;
+
+// The imperfections as circles (a polygon: the circle about its vertices'
+// mean through its farthest vertex), for "does the band pass through them".
+std::vector<Circle> region_circles(const BiaxialCase& c) {
+  std::vector<Circle> regions;
+  for (const Region& r : c.hex.regions) {
+    if (r.shape == Region::Shape::circle) {
+      regions.push_back(r.circle);
+      continue;
+    }
+    Vec2 centre(0.0, 0.0);
+    for (const Vec2& v : r.polygon) centre += v / static_cast<double>(r.polygon.size());
+    double rad = 0.0;
+    for (const Vec2& v : r.polygon) rad = std::max(rad, (v - centre).norm());
+    regions.push_back({centre, rad});
+  }
+  return regions;
+}
 
 }  // namespace
 
@@ -142,8 +162,14 @@ constexpr double kPeakMissedShare = 0.01;  // -
 
 nlohmann::json BiaxialRun::shear() {
   Shearing sh(c_, opts_);
-  begin_shear(sh);
-  record(sh);
+  if (!shear_resume_.is_null()) {
+    restore_shear(sh, shear_resume_);  // a checkpoint's (biaxial_checkpoint.cpp)
+    shear_resume_ = nullptr;
+  } else {
+    begin_shear(sh);
+    record(sh);
+    sh.start_step = world_.step_index();
+  }
   shear_steps(sh);
   sh.series.commit();
   return shear_summary(sh);
@@ -173,21 +199,7 @@ void BiaxialRun::begin_shear(Shearing& sh) {
 
   double friction = 0.0;
   std::visit([&friction](const auto& t) { friction = t.at(kGrain, kGrain).tangential.mu; }, c_.law);
-  // The imperfections as circles (a polygon: the circle about its vertices'
-  // mean through its farthest vertex), for "does the band pass through them".
-  std::vector<Circle> regions;
-  for (const Region& r : c_.hex.regions) {
-    if (r.shape == Region::Shape::circle) {
-      regions.push_back(r.circle);
-      continue;
-    }
-    Vec2 c(0.0, 0.0);
-    for (const Vec2& v : r.polygon) c += v / static_cast<double>(r.polygon.size());
-    double rad = 0.0;
-    for (const Vec2& v : r.polygon) rad = std::max(rad, (v - c).norm());
-    regions.push_back({c, rad});
-  }
-  sh.outputs.begin(world_, specimen_.grains, friction, std::move(regions));
+  sh.outputs.begin(world_, specimen_.grains, friction, region_circles(c_));
   std::vector<std::string> columns = series_header(c_.energy);
   const auto extra = sh.outputs.columns();
   columns.insert(columns.end(), extra.begin(), extra.end());
@@ -296,7 +308,6 @@ nlohmann::json BiaxialRun::quasi_static_report(const ShearTrack& track) const {
 // steps, and one last recorded step at the end.
 void BiaxialRun::shear_steps(Shearing& sh) {
   const std::int64_t every = c_.output.record_every;
-  sh.start_step = world_.step_index();
   while (sh.axial < c_.shear.final_strain) {
     const bool rec = (world_.step_index() + 1 - sh.start_step) % every == 0;
     if (rec) {
@@ -319,6 +330,15 @@ void BiaxialRun::shear_steps(Shearing& sh) {
       std::ostringstream m;
       m << "axial strain " << 100 * sh.axial << "%, q " << sh.last.stress.q / 1e3 << " kPa";
       sh.progress.update("shear", sh.axial / c_.shear.final_strain, world_.step_index(), m.str());
+    }
+    // After the step and its record: a checkpoint holds whole steps.
+    if (stop_requested(world_.step_index())) {
+      const nlohmann::json state = shear_state(sh);
+      stop_on_request(&state);
+    }
+    if (checkpoint_due(world_.step_index() - sh.start_step)) {
+      const nlohmann::json state = shear_state(sh);
+      write_checkpoint(&state);
     }
   }
   world_.record_contacts_next_step();
@@ -447,6 +467,122 @@ nlohmann::json BiaxialRun::shear_summary(Shearing& sh) {
     j["energy"] = e;
   }
   return j;
+}
+
+// --- the shearing state of a run checkpoint (biaxial_checkpoint.cpp) ---------
+
+namespace {
+
+nlohmann::json state_json(const BiaxialRun::State& s) {
+  return {s.height, s.width, s.area, checkpoint::of(s.stress), checkpoint::of(s.stress_pp), s.sigma_platen,
+          s.sigma_lateral, s.porosity, s.coordination, s.unbalanced, s.inertial, s.fabric_deviator};
+}
+BiaxialRun::State state_of(const nlohmann::json& j) {
+  BiaxialRun::State s;
+  s.height = j.at(0).get<double>();
+  s.width = j.at(1).get<double>();
+  s.area = j.at(2).get<double>();
+  s.stress = checkpoint::stress(j.at(3));
+  s.stress_pp = checkpoint::stress(j.at(4));
+  s.sigma_platen = j.at(5).get<double>();
+  s.sigma_lateral = j.at(6).get<double>();
+  s.porosity = j.at(7).get<double>();
+  s.coordination = j.at(8).get<double>();
+  s.unbalanced = j.at(9).get<double>();
+  s.inertial = j.at(10).get<double>();
+  s.fabric_deviator = j.at(11).get<double>();
+  return s;
+}
+
+}  // namespace
+
+// Everything shear_steps() and shear_summary() read that the world does
+// not hold: the runner's shearing members, the references, the ledger, the
+// track of the records, the peaks, how far series.csv got, the outputs'
+// accumulators and saved states.
+nlohmann::json BiaxialRun::shear_state(const Shearing& sh) const {
+  const ShearTrack& t = sh.track;
+  nlohmann::json track = {{"peak_q", t.peak_q},
+                          {"peak_q_strain", t.peak_q_strain},
+                          {"peak_ratio", t.peak_ratio},
+                          {"peak_ratio_strain", t.peak_ratio_strain},
+                          {"max_inertial", t.max_inertial},
+                          {"max_unbalanced", t.max_unbalanced},
+                          {"axial", t.axial},
+                          {"p", t.p},
+                          {"q", t.q},
+                          {"ratio", t.ratio},
+                          {"ev", t.ev},
+                          {"porosity", t.porosity},
+                          {"fabric", t.fabric},
+                          {"inertial", t.inertial},
+                          {"unbalanced", t.unbalanced},
+                          {"raised", {t.raised.translational, t.raised.rotational, t.raised.max_mass_factor,
+                                      t.raised.max_inertia_factor}}};
+  return {{"runner",
+           {{"side_integral", {side_integral_[0], side_integral_[1]}},
+            {"strain_rate", strain_rate_},
+            {"current_rate", current_rate_},
+            {"ramp_time", ramp_time_},
+            {"shear_t0", shear_t0_},
+            {"h0", h0_},
+            {"a0", a0_},
+            {"w0", w0_}}},
+          {"ledger", checkpoint::of(sh.ledger)},
+          {"s0", state_json(sh.s0)},
+          {"last", state_json(sh.last)},
+          {"track", track},
+          {"axial", sh.axial},
+          {"start_step", sh.start_step},
+          {"platen_force_peak", {sh.platen_force_peak, sh.platen_force_peak_strain, sh.platen_force_peak_recorded}},
+          {"series", {{"bytes", sh.series.bytes_written()}, {"rows", sh.series.rows()}, {"columns", sh.series.columns()}}},
+          {"outputs", sh.outputs.checkpoint()}};
+}
+
+void BiaxialRun::restore_shear(Shearing& sh, const nlohmann::json& j) {
+  const nlohmann::json& r = j.at("runner");
+  side_integral_[0] = r.at("side_integral").at(0).get<double>();
+  side_integral_[1] = r.at("side_integral").at(1).get<double>();
+  strain_rate_ = r.at("strain_rate").get<double>();
+  current_rate_ = r.at("current_rate").get<double>();
+  ramp_time_ = r.at("ramp_time").get<double>();
+  shear_t0_ = r.at("shear_t0").get<double>();
+  h0_ = r.at("h0").get<double>();
+  a0_ = r.at("a0").get<double>();
+  w0_ = r.at("w0").get<double>();
+  shearing_ = true;
+  sh.ledger = checkpoint::ledger(j.at("ledger"));
+  sh.s0 = state_of(j.at("s0"));
+  sh.last = state_of(j.at("last"));
+  const nlohmann::json& t = j.at("track");
+  ShearTrack& k = sh.track;
+  k.peak_q = t.at("peak_q").get<double>();
+  k.peak_q_strain = t.at("peak_q_strain").get<double>();
+  k.peak_ratio = t.at("peak_ratio").get<double>();
+  k.peak_ratio_strain = t.at("peak_ratio_strain").get<double>();
+  k.max_inertial = t.at("max_inertial").get<double>();
+  k.max_unbalanced = t.at("max_unbalanced").get<double>();
+  for (auto [name, v] : {std::pair{"axial", &k.axial}, std::pair{"p", &k.p}, std::pair{"q", &k.q},
+                         std::pair{"ratio", &k.ratio}, std::pair{"ev", &k.ev}, std::pair{"porosity", &k.porosity},
+                         std::pair{"fabric", &k.fabric}, std::pair{"inertial", &k.inertial},
+                         std::pair{"unbalanced", &k.unbalanced}})
+    *v = t.at(name).get<std::vector<double>>();
+  const nlohmann::json& raised = t.at("raised");
+  k.raised = {raised.at(0).get<Index>(), raised.at(1).get<Index>(), raised.at(2).get<double>(), raised.at(3).get<double>()};
+  sh.axial = j.at("axial").get<double>();
+  sh.start_step = j.at("start_step").get<std::int64_t>();
+  const nlohmann::json& pk = j.at("platen_force_peak");
+  sh.platen_force_peak = pk.at(0).get<double>();
+  sh.platen_force_peak_strain = pk.at(1).get<double>();
+  sh.platen_force_peak_recorded = pk.at(2).get<double>();
+  const nlohmann::json& series = j.at("series");
+  sh.series = SeriesWriter::reopen(opts_.out / "series.csv", series.at("columns").get<std::vector<std::string>>(),
+                                   series.at("bytes").get<std::uint64_t>(), series.at("rows").get<std::size_t>());
+  // begin_shear()'s world settings, which the checkpoint's world keeps
+  // (elastic energy at the records only, work tracked with the ledger).
+  world_.elastic_energy_every_step(false);
+  if (c_.energy) world_.track_work(true);
+  sh.outputs.resume(world_, j.at("outputs"), region_circles(c_));
 }
 
 }  // namespace sb::cases

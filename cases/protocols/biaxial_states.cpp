@@ -70,17 +70,14 @@ const char* BiaxialRun::stage_name(Stage s) {
   return "unknown";
 }
 
-// Saving rebuilds the broadphase (core/world.h, save()). A resumed run
-// comes from a run that saved at every stage end: it rebuilds at its
-// stage ends too, saving or not, and so repeats that run bit for bit. A
-// straight run that saves nothing rebuilds nothing: its results are those
-// of the code before stage states existed, and differ from a saving run's
-// by round-off (grown by the dynamics), not in kind.
+// Saving changes nothing in the world (core/world.h, save()): a run that
+// saves its stage states, one that does not, and one resumed from a state
+// continue alike, bit for bit.
 void BiaxialRun::end_stage(Stage stage, const nlohmann::json& stages) {
-  if (c_.save_states)
-    save_state(stage, opts_.out / (std::string("state_") + stage_name(stage) + ".bin"), stages);
-  else if (resumed_ != Stage::kNone)
-    world_.rebuild_broadphase();
+  if (c_.save_states) save_state(stage, opts_.out / (std::string("state_") + stage_name(stage) + ".bin"), stages);
+  done_ = stage;
+  stages_done_ = stages;
+  if (checkpointing()) write_checkpoint(nullptr);
 }
 
 void BiaxialRun::save_state(Stage stage, const std::filesystem::path& file, const nlohmann::json& stages) {

@@ -15,7 +15,7 @@ run_one() {
   [ -f "$OUT/$name/summary.json" ] || [ -f "$OUT/$name/failure.json" ] && return 0
   # A run that stops writes failure.json: the report lists it with its diagnosis.
   # shellcheck disable=SC2086
-  $BIN run "$case" --out "$OUT/$name" --quiet $args > "$OUT/$name.log" 2>&1 || true
+  $BIN run "$case" --out "$OUT/$name" --quiet --force $args > "$OUT/$name.log" 2>&1 || true
 }
 grep -v '^#' cases/report/runs.txt | grep -v '^$' > "$OUT/list"
 i=0
