@@ -52,3 +52,7 @@ endif()
 add_test(NAME Resume.ARealRunKilledAndResumedGivesTheSameOutputs
          COMMAND sh ${PROJECT_SOURCE_DIR}/tests/test_resume_kill.sh $<TARGET_FILE:shearband> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Resume.ARealRunKilledAndResumedGivesTheSameOutputs PROPERTIES SKIP_RETURN_CODE 77)
+# A failed write (a file-size limit standing for a full disk) stops the
+# run with a message and keeps an earlier run's complete results.
+add_test(NAME Outputs.AFailedWriteStopsTheRunAndKeepsEarlierResults
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/test_disk_full.sh $<TARGET_FILE:shearband> ${PROJECT_SOURCE_DIR})

@@ -120,7 +120,10 @@ void write_atomic(const fs::path& path, const std::string& text) {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
     out << text;
-    if (!out) throw std::runtime_error(tmp.string() + ": write failed");
+    out.flush();
+    if (!out)
+      throw std::runtime_error(tmp.string() + ": write failed (" + std::strerror(errno) +
+                               "): the run is stopped; the files written before are intact");
   }
   fs::rename(tmp, path);
 }
