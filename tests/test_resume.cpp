@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 using namespace sb::cases;
 namespace fs = std::filesystem;
 
@@ -125,13 +127,15 @@ void cut_and_resume(const fs::path& dir, std::int64_t step, bool expect_resumabl
 class Resume : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    base_ = fs::temp_directory_path() / "shearband_test_resume";
+    // One folder per process: ctest runs each test in a process of its own, side by side.
+    base_ = fs::temp_directory_path() / ("shearband_test_resume_" + std::to_string(::getpid()));
     fs::remove_all(base_);
     auto r = reader(source());
     RunOptions o = options(base_ / "straight");
     o.checkpoint_every_steps = 0;  // and a run that never checkpoints: the reference
     summary_ = run_case(r, o);
   }
+  static void TearDownTestSuite() { fs::remove_all(base_); }
   static fs::path base_;
   static nlohmann::json summary_;
 };
