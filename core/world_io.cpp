@@ -532,10 +532,17 @@ void World::Io::validate(World& w, const R& r, double skin, const Proxies& px) {
     for (std::size_t i = 0; i < ns; ++i)
       if (!handle_ok(w.shape_proxy_[i]) || w.proxy_owner_[static_cast<std::size_t>(w.shape_proxy_[i])] != static_cast<Index>(i))
         bad("shape " + std::to_string(i) + ": its broadphase proxy is out of range or not its own");
-    for (std::size_t i = 0; i < nw; ++i)
+    for (std::size_t i = 0; i < ns; ++i)
+      if (!px.in_tree[static_cast<std::size_t>(w.shape_proxy_[i])]) bad("shape " + std::to_string(i) + ": its proxy is not in the tree");
+    for (std::size_t i = 0; i < nw; ++i) {
       if (!handle_ok(w.wall_proxy_[i]) ||
           w.proxy_owner_[static_cast<std::size_t>(w.wall_proxy_[i])] != -static_cast<Index>(i) - 1)
         bad("wall " + std::to_string(i) + ": its broadphase proxy is out of range or not its own");
+      // An active wall's proxy is in the tree, a disabled wall's is not
+      // (the step moves the first and never the second).
+      if ((px.in_tree[static_cast<std::size_t>(w.wall_proxy_[i])] != 0) != (wl.active[i] != 0))
+        bad("wall " + std::to_string(i) + ": active, but its proxy is out of the tree (or the other way round)");
+    }
     for (std::size_t h = 0; h < np; ++h) {
       if (px.in_tree[h] > 1) bad("proxy " + std::to_string(h) + ": in_tree is not 0 or 1");
       if (!(px.lo[h].allFinite() && px.hi[h].allFinite() && (px.lo[h].array() <= px.hi[h].array()).all()))

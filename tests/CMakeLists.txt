@@ -27,6 +27,9 @@ set(SHEARBAND_TEST_MODULES "core;clumps;analysis;render;cases" CACHE STRING "mod
 foreach(module IN LISTS SHEARBAND_TEST_MODULES)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake)
 endforeach()
+# The fuzz targets' replay (and, in build/fuzz, the fuzzers): in every
+# build, whatever the modules (tests/fuzz.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz.cmake)
 
 # Every Debian package the build resolved is installed by tests/deps.sh (a
 # package present here by chance is missing on a fresh machine), and the

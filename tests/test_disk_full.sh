@@ -4,6 +4,10 @@
 # of an earlier run in the same folder stay as they were.
 # Usage: test_disk_full.sh <shearband> <source dir>
 set -eu
+# Under the asan build the executable carries no suppression for OSMesa's
+# own leaks (tests/lsan_mesa.h does that for the test executables): leak
+# checks are the in-process tests' job.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
 bin=$1
 src=$2
 dir=$(mktemp -d)

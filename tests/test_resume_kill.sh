@@ -6,6 +6,10 @@
 # killed run exits 4 with the line that says how to resume.
 # Usage: test_resume_kill.sh <shearband> <source dir>
 set -eu
+# Under the asan build the executable carries no suppression for OSMesa's
+# own leaks (tests/lsan_mesa.h does that for the test executables): leak
+# checks are the in-process tests' job.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
 bin=$1
 src=$2
 dir=$(mktemp -d)

@@ -110,10 +110,13 @@ void CaseReader::set(std::string_view assignment) {
         walked += (walked.empty() ? "" : ".") + part;
         toml::node* next = root_.at_path(walked).node();
         if (!next) {
-          if (part.find('[') != std::string::npos)
+          // A plain name only: a part with brackets, or an empty one, is
+          // not a section this could create (at_path would not find it).
+          if (part.empty() || part.find_first_of("[]") != std::string::npos)
             throw CaseError(name_ + ": --set " + path + ": " + walked + " does not exist");
           table->insert(part, toml::table{});
           next = root_.at_path(walked).node();
+          if (!next) throw CaseError(name_ + ": --set " + path + ": " + walked + " cannot be made a section");
         }
         if (!next->is_table()) throw CaseError(name_ + ": --set " + path + ": " + walked + " is not a section");
         table = next->as_table();

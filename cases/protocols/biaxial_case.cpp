@@ -170,8 +170,11 @@ BiaxialCase load_biaxial(CaseReader& r, CaseInfo info) {
   c.energy = r.boolean("output.energy", true);
   c.save_states = r.boolean("output.save_states", false);
   c.start_from = r.text("case.start_from", "");
-  if (r.has("case.start_from") && !std::filesystem::is_regular_file(c.start_from))
-    r.fail("case.start_from", "no such file (a state written by a run with [output] save_states = true)");
+  if (r.has("case.start_from")) {
+    std::error_code ec;  // e.g. a name too long for the file system: no such file either
+    if (!std::filesystem::is_regular_file(c.start_from, ec))
+      r.fail("case.start_from", "no such file (a state written by a run with [output] save_states = true)");
+  }
   c.outputs = read_outputs_spec(r);
 
   // d50 of the grains (number median of the diameters; 001 reports 1.59 mm).
