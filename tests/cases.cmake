@@ -28,3 +28,6 @@ shearband_test(test_rolling_friction_literal test_rolling_friction_literal.cpp L
 shearband_test(test_report test_report.cpp LIBS shearband_cases)
 # The orderings the papers state, on the quick case (issue 13): release only.
 shearband_test(test_orderings test_orderings.cpp LIBS shearband_cases)
+# Issue 16: the same case twice at 1 and 2 threads, 1 against 2 threads
+# column by column, the bodies' storage order.
+shearband_test(test_determinism test_determinism.cpp LIBS shearband_cases)
