@@ -3,16 +3,7 @@
 # stops the run with a message naming the file, and the complete results
 # of an earlier run in the same folder stay as they were.
 # Usage: test_disk_full.sh <shearband> <source dir>
-set -eu
-# Under the asan build the executable carries no suppression for OSMesa's
-# own leaks (tests/lsan_mesa.h does that for the test executables): leak
-# checks are the in-process tests' job.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
-bin=$1
-src=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-case_file="$src/cases/quick/biaxial_membrane.toml"
+. "$(dirname "$0")/cli_test_env.sh"
 "$bin" run "$case_file" --out "$dir/run" --quiet --set shear.axial_strain=0.004
 cp "$dir/run/summary.json" "$dir/summary.before"
 cp "$dir/run/series.csv" "$dir/series.before"

@@ -5,16 +5,7 @@
 # are the same bytes, and so is every field and figure file. Also: the
 # killed run exits 4 with the line that says how to resume.
 # Usage: test_resume_kill.sh <shearband> <source dir>
-set -eu
-# Under the asan build the executable carries no suppression for OSMesa's
-# own leaks (tests/lsan_mesa.h does that for the test executables): leak
-# checks are the in-process tests' job.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
-bin=$1
-src=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-case_file="$src/cases/quick/biaxial_membrane.toml"
+. "$(dirname "$0")/cli_test_env.sh"
 
 "$bin" run "$case_file" --out "$dir/straight" --quiet
 "$bin" run "$case_file" --out "$dir/killed" --quiet --checkpoint-every 700 2>"$dir/killed.err" &
