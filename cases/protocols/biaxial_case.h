@@ -35,12 +35,10 @@
 // damping and rolling parameters of [contact] (set when shearing starts,
 // as in a straight run), world.local_damping, [output], [fields],
 // [figures], and [preparation] and [boundary] for the stages still to run.
-// A straight run that saved its states and every run resumed from one of
-// them give the same series.csv (wall_s aside; steps and times go on from
-// the state's): a save rebuilds the broadphase (core/world.h, save()), and
-// a resumed run rebuilds it at its own stage ends too, saving or not. A
-// straight run without save_states rebuilds nothing, so it differs from a
-// saving one by round-off grown by the dynamics (the same physics).
+// A straight run, one that saved its states and every run resumed from one
+// of them give the same series.csv (wall_s aside; steps and times go on
+// from the state's): a save changes nothing in the world (core/world.h,
+// save()).
 #pragma once
 
 #include "cases/input/case_common.h"
