@@ -50,6 +50,11 @@ inline bool separated(double d2, double reach) { return d2 >= reach * reach; }
 //   overlap: reach - dist (reach: r_A + r_B, or r against a wall)
 //   rho:     the centre to the contact point, r - overlap / 2
 inline Vec2 pair_normal(const Vec2& d, double dist) { return dist > 0.0 ? Vec2(d / dist) : Vec2(1.0, 0.0); }
+// The same from 1/d^2 (inv_d2), for a loop that has it anyway
+// (world_contacts.cpp, the rolling velocity): no division of its own.
+inline Vec2 pair_normal(const Vec2& d, double dist, double inv_d2) {
+  return dist > 0.0 ? Vec2(d * (dist * inv_d2)) : Vec2(1.0, 0.0);
+}
 inline Vec2 wall_normal(const Vec2& d, double dist) { return dist > 0.0 ? Vec2(d / dist) : Vec2(0.0, 1.0); }
 inline double contact_overlap(double reach, double dist) { return reach - dist; }
 inline double contact_rho(double r, double overlap) { return r - 0.5 * overlap; }

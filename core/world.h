@@ -319,9 +319,9 @@ class World {
   void initialize();
   void build_broadphase(double skin);
   // A checkpoint's broadphase (world_io.cpp): proxies re-made from their
-  // tight boxes in handle order (Broadphase::tight_box), the pair list as
-  // restored.
-  void restore_broadphase(double skin, const Vec2& origin, const std::vector<Aabb>& tight,
+  // tight boxes [lo, hi] in handle order (Broadphase::tight_box), the pair
+  // list as restored.
+  void restore_broadphase(double skin, const Vec2& origin, const std::vector<Vec2>& lo, const std::vector<Vec2>& hi,
                           const std::vector<std::uint8_t>& in_tree);
   // pair_set_ made afresh from the pair lists, with room for `spare` more keys.
   void rebuild_pair_keys(std::size_t spare);

@@ -86,10 +86,9 @@ void World::initialize() {
   check_time_step();
 }
 
-// Build the broadphase from the current state: proxies for every shape and
-// active wall, the listed pairs kept (with their histories), every fat-box
-// overlap added, then compacted and sorted. Used by the first step and by
-// checkpoints (world_io.cpp), so a restored world pairs exactly as this one.
+// Build the broadphase at the first step: proxies for every shape and
+// active wall, every fat-box overlap added, then compacted and sorted. (A
+// restored world re-makes the saved one instead: restore_broadphase.)
 void World::build_broadphase(double skin) {
   World& w = *this;
   const double inf = std::numeric_limits<double>::infinity();
@@ -123,14 +122,14 @@ void World::build_broadphase(double skin) {
   w.compact_pairs();
 }
 
-void World::restore_broadphase(double skin, const Vec2& origin, const std::vector<Aabb>& tight,
+void World::restore_broadphase(double skin, const Vec2& origin, const std::vector<Vec2>& lo, const std::vector<Vec2>& hi,
                                const std::vector<std::uint8_t>& in_tree) {
   bp_ = std::make_unique<Broadphase>(skin, origin);
-  for (std::size_t h = 0; h < tight.size(); ++h) {
-    bp_->add(tight[h], static_cast<Index>(h));
+  for (std::size_t h = 0; h < lo.size(); ++h) {
+    bp_->add({lo[h], hi[h]}, static_cast<Index>(h));
     if (!in_tree[h]) bp_->remove(static_cast<Index>(h));
   }
-  rebuild_pair_keys(kKeysPerProxyAtBuild * tight.size());
+  rebuild_pair_keys(kKeysPerProxyAtBuild * lo.size());
 }
 
 void World::rebuild_pair_keys(std::size_t spare) {

@@ -233,8 +233,7 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
     // rolling-friction benchmark's step (README.md, "Running cases").
     [[maybe_unused]] double inv_d2 = 0.0;  // 1/m^2
     if constexpr (Law::kNeedsRollingVelocity) inv_d2 = 1.0 / d2;
-    const Vec2 n = Law::kNeedsRollingVelocity ? (d2 > 0.0 ? Vec2(d * (dist * inv_d2)) : Vec2(1.0, 0.0))
-                                              : pair_normal(d, dist);
+    const Vec2 n = Law::kNeedsRollingVelocity ? pair_normal(d, dist, inv_d2) : pair_normal(d, dist);
     const Vec2 t = perp(n);
     const double ov = contact_overlap(rs, dist);
     const double rha = contact_rho(ra, ov), rhb = contact_rho(rb, ov);

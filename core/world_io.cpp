@@ -90,7 +90,6 @@ struct World::Io {
   static void emplace_law(World& w, std::size_t index);
   template <class R>
   static void validate(World& w, const R& r, double skin, const Proxies& proxies);
-  static void build_broadphase(World& w, double skin);
 };
 
 namespace {
@@ -529,11 +528,11 @@ void World::Io::validate(World& w, const R& r, double skin, const Proxies& px) {
     if (!sizes_are(np, px.hi, px.in_tree, w.proxy_owner_) || w.shape_proxy_.size() != ns || w.wall_proxy_.size() != nw)
       bad("the broadphase proxies do not match the shapes and walls");
     auto handle_ok = [np](Index h) { return h >= 0 && static_cast<std::size_t>(h) < np; };
-    for (std::size_t i = 0; i < ns; ++i)
+    for (std::size_t i = 0; i < ns; ++i) {
       if (!handle_ok(w.shape_proxy_[i]) || w.proxy_owner_[static_cast<std::size_t>(w.shape_proxy_[i])] != static_cast<Index>(i))
         bad("shape " + std::to_string(i) + ": its broadphase proxy is out of range or not its own");
-    for (std::size_t i = 0; i < ns; ++i)
       if (!px.in_tree[static_cast<std::size_t>(w.shape_proxy_[i])]) bad("shape " + std::to_string(i) + ": its proxy is not in the tree");
+    }
     for (std::size_t i = 0; i < nw; ++i) {
       if (!handle_ok(w.wall_proxy_[i]) ||
           w.proxy_owner_[static_cast<std::size_t>(w.wall_proxy_[i])] != -static_cast<Index>(i) - 1)
@@ -550,22 +549,8 @@ void World::Io::validate(World& w, const R& r, double skin, const Proxies& px) {
     }
     for (const Index h : w.moved_)
       if (!handle_ok(h)) bad("a moved proxy is out of range");
-    for (const Pair& p : w.pp_)
-      if (!px.in_tree[static_cast<std::size_t>(w.shape_proxy_[static_cast<std::size_t>(p.a)])] ||
-          !px.in_tree[static_cast<std::size_t>(w.shape_proxy_[static_cast<std::size_t>(p.b)])])
-        bad("a particle pair refers to a shape out of the broadphase");
   }
 }
-
-// A fresh Box2D tree from the current state, built the way initialize()
-// builds the first one: the origin from the current boxes, proxies for the
-// shapes then the walls in index order (a disabled wall's taken out
-// again), every proxy queried. The pair list keeps its pairs and histories
-// (their keys re-made with the new handles), gains the new overlaps, and is
-// compacted: pairs whose fat boxes no longer overlap (they cannot touch;
-// their histories are zero) and excluded pairs are dropped, the rest sorted.
-// The same state always gives the same tree and the same list.
-void World::Io::build_broadphase(World& w, double skin) { w.build_broadphase(skin); }
 
 // --- the public functions ------------------------------------------------------
 
@@ -650,11 +635,7 @@ std::string World::restore(std::istream& in, const std::string& source) {
   dissipation_.clear();
   bp_.reset();
   pair_set_ = PairSet{};
-  if (initialized_) {
-    std::vector<Aabb> tight(proxies.lo.size());
-    for (std::size_t h = 0; h < tight.size(); ++h) tight[h] = {proxies.lo[h], proxies.hi[h]};
-    restore_broadphase(skin, proxies.origin, tight, proxies.in_tree);
-  }
+  if (initialized_) restore_broadphase(skin, proxies.origin, proxies.lo, proxies.hi, proxies.in_tree);
   return owner;
 }
 

@@ -35,13 +35,7 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-CaseSource source() { return {kCase, read(kCase), kSets}; }
-
-CaseReader reader(const CaseSource& s) {
-  auto r = CaseReader::from_string(s.text, s.name);
-  for (const auto& x : s.sets) r.set(x);
-  return r;
-}
+CaseSource source() { return case_source(kCase, kSets); }
 
 RunOptions options(const fs::path& out) {
   RunOptions o;
@@ -110,17 +104,17 @@ void cut_and_resume(const fs::path& dir, std::int64_t step, bool expect_resumabl
   fs::remove_all(dir);
   stop_at_step(step);
   {
-    auto r = reader(source());
+    auto r = reader_of(source());
     EXPECT_THROW(run_case(r, options(dir)), StopRequested) << "cut at step " << step;
   }
   clear_stop_request();
   ASSERT_EQ(fs::exists(dir / "checkpoint.bin"), expect_resumable) << "cut at step " << step;
   const ResumeSource src = read_checkpoint_source(dir);
-  EXPECT_EQ(src.source.text, source().text);
+  EXPECT_EQ(src.source.text, read(kCase));  // the file as it is on disk
   EXPECT_EQ(src.source.sets, kSets);
   RunOptions o = options(dir);
   o.resume_from = checkpoint_file(dir);
-  auto r = reader(src.source);
+  auto r = reader_of(src.source);
   run_case(r, o);
 }
 
@@ -130,7 +124,7 @@ class Resume : public ::testing::Test {
     // One folder per process: ctest runs each test in a process of its own, side by side.
     base_ = fs::temp_directory_path() / ("shearband_test_resume_" + std::to_string(::getpid()));
     fs::remove_all(base_);
-    auto r = reader(source());
+    auto r = reader_of(source());
     RunOptions o = options(base_ / "straight");
     o.checkpoint_every_steps = 0;  // and a run that never checkpoints: the reference
     summary_ = run_case(r, o);
@@ -147,7 +141,7 @@ nlohmann::json Resume::summary_;
 // The same case with checkpoints every 700 shearing steps and at every
 // stage end: checkpoints change nothing.
 TEST_F(Resume, CheckpointingChangesNothing) {
-  auto r = reader(source());
+  auto r = reader_of(source());
   run_case(r, options(base_ / "checkpointing"));
   expect_same_run(base_ / "straight", base_ / "checkpointing");
 }
@@ -184,7 +178,7 @@ TEST_F(Resume, BadCheckpointsAreRefusedWithAMessage) {
   fs::remove_all(dir);
   stop_at_step(summary_.at("steps").get<std::int64_t>() - 100);
   {
-    auto r = reader(source());
+    auto r = reader_of(source());
     EXPECT_THROW(run_case(r, options(dir)), StopRequested);
   }
   clear_stop_request();
@@ -209,7 +203,7 @@ TEST_F(Resume, BadCheckpointsAreRefusedWithAMessage) {
   refused("not a checkpoint at all", "not a shearband world state");
   // A stage state (case.start_from's kind of file) is not a run checkpoint.
   {
-    auto r = reader(source());
+    auto r = reader_of(source());
     r.set("output.save_states=true");
     RunOptions o = options(base_ / "states");
     o.checkpoint_every_steps = 0;

@@ -32,24 +32,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 namespace {
-
-sb::cases::CaseReader load(const std::string& file, const std::vector<std::string>& sets) {
-  auto r = sb::cases::CaseReader::from_file(file);
-  for (const auto& s : sets) r.set(s);
-  return r;
-}
-
-std::string file_text(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // --checkpoint-every: a step count, or a wall interval "<N>min" / "<N>s".
 void parse_checkpoint_every(const std::string& v, sb::cases::RunOptions& o) {
@@ -207,17 +192,16 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) {
-      auto r = load(case_file, sets);
       sb::cases::RunOptions opts{out_dir, quiet};
+      opts.source = sb::cases::case_source(case_file, sets);
+      auto r = sb::cases::reader_of(opts.source);
       if (!checkpoint_every.empty()) parse_checkpoint_every(checkpoint_every, opts);
-      opts.source = {case_file, file_text(case_file), sets};
       sb::cases::refuse_used_out(out_dir, force);
       sb::cases::install_stop_handlers();
       return run_and_report(r, opts);
     } else if (*resume) {
       const sb::cases::ResumeSource src = sb::cases::read_checkpoint_source(resume_dir);
-      auto r = sb::cases::CaseReader::from_string(src.source.text, src.source.name);
-      for (const auto& s : src.source.sets) r.set(s);
+      auto r = sb::cases::reader_of(src.source);
       sb::cases::RunOptions opts{resume_dir, quiet};
       opts.checkpoint_every_steps = src.checkpoint_every_steps;
       opts.checkpoint_every_s = src.checkpoint_every_s;
@@ -226,7 +210,7 @@ int main(int argc, char** argv) {
       sb::cases::install_stop_handlers();
       return run_and_report(r, opts);
     } else if (*check) {
-      auto r = load(case_file, sets);
+      auto r = sb::cases::reader_of(sb::cases::case_source(case_file, sets));
       sb::cases::check_case(r);
       std::printf("%s: ok\n", case_file.c_str());
     } else if (*render) {

@@ -7,6 +7,7 @@
 
 #include <toml++/toml.h>
 
+#include <fstream>
 #include <sstream>
 
 namespace sb::cases {
@@ -23,6 +24,20 @@ nlohmann::json echo_of(const CaseReader& r) {
 }
 
 }  // namespace
+
+CaseSource case_source(const std::string& file, const std::vector<std::string>& sets) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CaseError(file + ": cannot open the case file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return {file, text.str(), sets};
+}
+
+CaseReader reader_of(const CaseSource& source) {
+  auto r = CaseReader::from_string(source.text, source.name);
+  for (const auto& s : source.sets) r.set(s);
+  return r;
+}
 
 void refuse_used_out(const std::filesystem::path& out, bool force) {
   if (force) return;

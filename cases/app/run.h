@@ -16,6 +16,12 @@ namespace sb::cases {
 // rejected) without running it. Throws CaseError.
 void check_case(CaseReader& reader);
 
+// The case as given (the file's text and the --set list, kept in run
+// checkpoints), and its reader with the overrides applied. CaseError if
+// the file cannot be read.
+CaseSource case_source(const std::string& file, const std::vector<std::string>& sets);
+CaseReader reader_of(const CaseSource& source);
+
 // An --out folder that holds another run's results (summary.json,
 // series.csv, its partial file, a checkpoint) is refused, naming the file
 // and the ways on (--force, `shearband resume`), unless `force`.

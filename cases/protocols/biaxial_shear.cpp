@@ -332,12 +332,10 @@ void BiaxialRun::shear_steps(Shearing& sh) {
       sh.progress.update("shear", sh.axial / c_.shear.final_strain, world_.step_index(), m.str());
     }
     // After the step and its record: a checkpoint holds whole steps.
-    if (stop_requested(world_.step_index())) {
+    const bool stop = stop_requested(world_.step_index());
+    if (stop || checkpoint_due(world_.step_index() - sh.start_step)) {
       const nlohmann::json state = shear_state(sh);
-      stop_on_request(&state);
-    }
-    if (checkpoint_due(world_.step_index() - sh.start_step)) {
-      const nlohmann::json state = shear_state(sh);
+      if (stop) stop_on_request(&state);
       write_checkpoint(&state);
     }
   }
