@@ -115,15 +115,14 @@ void BiaxialRun::resume_checkpoint(const std::filesystem::path& file) {
   }
 }
 
-// A checkpoint of what has run, series.csv with the rows so far (the
-// partial file goes on for the resumed run), and one line on how to go on.
+// A checkpoint of what has run (the shearing loop has copied the rows so
+// far to series.csv; the partial file goes on for the resumed run), and
+// one line on how to go on.
 void BiaxialRun::stop_on_request(const nlohmann::json* shear) {
   // While preparing, the world is inside a stage: the checkpoint to resume
   // from is the last stage end's, written only when checkpointing.
   const bool can_resume = shear || (done_ != Stage::kNone && checkpointing());
   if (shear) write_checkpoint(shear);
-  if (shear) std::filesystem::copy_file(opts_.out / "series.csv.partial", opts_.out / "series.csv",
-                                        std::filesystem::copy_options::overwrite_existing);
   std::ostringstream m;
   m << "stopped by signal " << stop_signal() << " at step " << world_.step_index();
   if (shear) m << " (shearing, series.csv holds the records so far)";

@@ -335,7 +335,10 @@ void BiaxialRun::shear_steps(Shearing& sh) {
     const bool stop = stop_requested(world_.step_index());
     if (stop || checkpoint_due(world_.step_index() - sh.start_step)) {
       const nlohmann::json state = shear_state(sh);
-      if (stop) stop_on_request(&state);
+      if (stop) {
+        sh.series.copy_to_final();  // series.csv: the records so far, complete
+        stop_on_request(&state);
+      }
       write_checkpoint(&state);
     }
   }
