@@ -9,6 +9,19 @@ namespace sb::cases {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Every output is written to <path>.partial first, then renamed.
+fs::path partial_of(const fs::path& path) { return path.string() + ".partial"; }
+
+// A write that failed (a full disk, a file-size limit): the run stops here.
+[[noreturn]] void write_failed(const fs::path& file) {
+  throw std::runtime_error(file.string() + ": write failed (" + std::strerror(errno) +
+                           "): the run is stopped; the files written before are intact");
+}
+
+}  // namespace
+
 std::string format_double(double v) {
   char buf[32];
   // Shortest of %.15g / %.16g / %.17g that reads back exactly.
@@ -28,7 +41,7 @@ std::string format_number(const char* spec, double v) {
 SeriesWriter::SeriesWriter(const fs::path& path, std::vector<std::string> columns)
     : path_(path), columns_(std::move(columns)) {
   fs::create_directories(path_.parent_path().empty() ? fs::path(".") : path_.parent_path());
-  const fs::path tmp = path_.string() + ".partial";
+  const fs::path tmp = partial_of(path_);
   file_ = std::fopen(tmp.c_str(), "w");
   if (!file_) throw std::runtime_error(tmp.string() + ": cannot open for writing: " + std::strerror(errno));
   for (std::size_t i = 0; i < columns_.size(); ++i) std::fprintf(file_, "%s%s", i ? "," : "", columns_[i].c_str());
@@ -71,26 +84,24 @@ void SeriesWriter::row(const std::vector<double>& values) {
   }
   line += '\n';
   // A full disk (or a file-size limit) stops the run here, naming the file.
-  if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0)
-    throw std::runtime_error(path_.string() + ".partial: write failed (" + std::strerror(errno) +
-                             "): the run is stopped; the files written before are intact");
+  if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0) write_failed(partial_of(path_));
   ++rows_;
 }
 
 std::uint64_t SeriesWriter::bytes_written() const {
   if (!file_) throw std::logic_error("series writer not open");
   const long at = std::ftell(file_);
-  if (at < 0) throw std::runtime_error(path_.string() + ".partial: " + std::strerror(errno));
+  if (at < 0) throw std::runtime_error(partial_of(path_).string() + ": " + std::strerror(errno));
   return static_cast<std::uint64_t>(at);
 }
 
 void SeriesWriter::copy_to_final() const {
-  fs::copy_file(path_.string() + ".partial", path_, fs::copy_options::overwrite_existing);
+  fs::copy_file(partial_of(path_), path_, fs::copy_options::overwrite_existing);
 }
 
 SeriesWriter SeriesWriter::reopen(const fs::path& path, std::vector<std::string> columns, std::uint64_t bytes,
                                   std::size_t rows) {
-  const fs::path tmp = path.string() + ".partial";
+  const fs::path tmp = partial_of(path);
   std::error_code ec;
   const std::uintmax_t have = fs::file_size(tmp, ec);
   if (ec || have < bytes)
@@ -108,22 +119,20 @@ SeriesWriter SeriesWriter::reopen(const fs::path& path, std::vector<std::string>
 
 void SeriesWriter::commit() {
   if (!file_) return;
-  if (std::fclose(file_) != 0) throw std::runtime_error(path_.string() + ".partial: write failed");
+  if (std::fclose(file_) != 0) write_failed(partial_of(path_));
   file_ = nullptr;
-  fs::rename(path_.string() + ".partial", path_);
+  fs::rename(partial_of(path_), path_);
 }
 
 void write_atomic(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path().empty() ? fs::path(".") : path.parent_path());
-  const fs::path tmp = path.string() + ".partial";
+  const fs::path tmp = partial_of(path);
   {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
     out << text;
     out.flush();
-    if (!out)
-      throw std::runtime_error(tmp.string() + ": write failed (" + std::strerror(errno) +
-                               "): the run is stopped; the files written before are intact");
+    if (!out) write_failed(tmp);
   }
   fs::rename(tmp, path);
 }
