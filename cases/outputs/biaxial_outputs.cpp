@@ -18,12 +18,11 @@
 //            figures, and summary["outputs"].
 #include "cases/outputs/biaxial_outputs.h"
 
-#include "cases/outputs/checkpoint_json.h"
-
 #include "analysis/contact_stats.h"
 #include "analysis/effective_strain.h"
 #include "analysis/fabric.h"
 #include "cases/input/outputs_spec.h"
+#include "cases/outputs/checkpoint_json.h"
 #include "cases/outputs/output.h"
 #include "cases/outputs/outputs_bands.h"
 #include "cases/outputs/outputs_fields.h"
@@ -72,6 +71,11 @@ struct BiaxialOutputs::Impl {
   nlohmann::json state_numbers = nlohmann::json::object();
 
   ~Impl() { detach(); }
+  // include: is_grain as the bools coordination() takes.
+  void set_include() {
+    include.reset(new bool[is_grain.size()]);
+    for (std::size_t k = 0; k < is_grain.size(); ++k) include[k] = is_grain[k] != 0;
+  }
   // The accumulators' observer on the world.
   void attach(World& w) {
     world = &w;
@@ -152,8 +156,7 @@ void BiaxialOutputs::begin(World& world, const std::vector<Index>& grains, doubl
   const auto nb = static_cast<std::size_t>(world.bodies().size());
   m.is_grain.assign(nb, 0);
   for (Index b : grains) m.is_grain[static_cast<std::size_t>(b)] = 1;
-  m.include.reset(new bool[nb]);
-  for (std::size_t k = 0; k < nb; ++k) m.include[k] = m.is_grain[k] != 0;
+  m.set_include();
   if (!spec.writes_states()) return;
   m.ref = make_snapshot(world, 0.0);
   m.shape_offset = world.shapes().offset;
@@ -377,11 +380,9 @@ void BiaxialOutputs::resume(World& world, const nlohmann::json& j, std::vector<C
   Impl& m = *impl_;
   m.grains = j.at("grains").get<std::vector<Index>>();
   m.is_grain = j.at("is_grain").get<std::vector<std::uint8_t>>();
-  const std::size_t nb = m.is_grain.size();
-  if (nb != static_cast<std::size_t>(world.bodies().size()))
+  if (m.is_grain.size() != static_cast<std::size_t>(world.bodies().size()))
     throw std::invalid_argument("the outputs' bodies do not match the world's");
-  m.include.reset(new bool[nb]);
-  for (std::size_t k = 0; k < nb; ++k) m.include[k] = m.is_grain[k] != 0;
+  m.set_include();
   m.friction = j.at("friction").get<double>();
   m.grain_diameter = j.at("grain_diameter").get<double>();
   m.regions = std::move(regions);
