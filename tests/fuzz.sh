@@ -3,9 +3,8 @@
 # under AddressSanitizer and UndefinedBehaviorSanitizer in build/fuzz, and
 # runs each for a fixed time from its corpus in tests/fuzz/ (the seeds and
 # the saved findings, read only: what the run adds goes to a temporary
-# folder). Not yet called by tests/run.sh: CI runs the replay test
-# (test_fuzz_replay) only, until clang is in tests/deps.sh (checked on a
-# fresh machine).
+# folder). tests/run.sh (the README's test command, so CI) calls it last
+# with 60 s per target (SHEARBAND_FUZZ_SECONDS overrides).
 #
 #   sh tests/fuzz.sh [seconds per target, default 60]
 #

@@ -1,7 +1,9 @@
 #!/bin/sh
 # The whole test suite: installs what is missing, builds (release preset),
 # runs every test, then builds and runs it again under AddressSanitizer and
-# UndefinedBehaviorSanitizer (asan preset). Exit status 0 only if all pass.
+# UndefinedBehaviorSanitizer (asan preset), then builds the libFuzzer
+# targets with clang and runs each for a fixed time (tests/fuzz.sh).
+# Exit status 0 only if all pass.
 set -eu
 cd "$(dirname "$0")/.."
 . tests/deps.sh
@@ -12,3 +14,4 @@ ctest --preset release -j "$jobs"
 cmake --preset asan >/dev/null
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
+sh tests/fuzz.sh "${SHEARBAND_FUZZ_SECONDS:-60}"
