@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -225,4 +226,22 @@ TEST_F(Resume, AUsedOutputFolderIsRefusedUnlessForced) {
   }
   EXPECT_NO_THROW(refuse_used_out(base_ / "straight", true));
   EXPECT_NO_THROW(refuse_used_out(base_ / "nothing_here", false));
+}
+
+// The first SIGINT or SIGTERM only asks the run to stop; a second, of
+// either kind, ends the process at once with that signal (death tests
+// fork, so the handlers are installed in the child only).
+TEST(StopSignals, TheFirstAsksTheSecondEndsTheProcess) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  auto twice = [](int first, int second) {
+    sb::cases::install_stop_handlers();
+    std::raise(first);
+    if (!sb::cases::stop_requested(0) || sb::cases::stop_signal() != first) std::_Exit(2);
+    std::raise(second);
+    std::_Exit(3);  // not reached: the second signal's default action ends the process
+  };
+  EXPECT_EXIT(twice(SIGINT, SIGINT), testing::KilledBySignal(SIGINT), "");
+  EXPECT_EXIT(twice(SIGTERM, SIGTERM), testing::KilledBySignal(SIGTERM), "");
+  EXPECT_EXIT(twice(SIGINT, SIGTERM), testing::KilledBySignal(SIGTERM), "");
+  EXPECT_EXIT(twice(SIGTERM, SIGINT), testing::KilledBySignal(SIGINT), "");
 }

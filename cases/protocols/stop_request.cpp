@@ -9,9 +9,12 @@ namespace {
 volatile std::sig_atomic_t g_signal = 0;
 std::int64_t g_stop_step = -1;  // stop_at_step(); -1: none
 
+// A second signal of either kind ends the process: both get their default
+// action back (signal() is async-signal-safe, POSIX.1-2008 2.4.3).
 extern "C" void on_stop_signal(int sig) {
   g_signal = sig;
-  std::signal(sig, SIG_DFL);  // a second one ends the process
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
 }
 
 }  // namespace

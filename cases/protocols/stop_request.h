@@ -1,7 +1,8 @@
 // SIGINT and SIGTERM during a run: the first asks the run to stop after
 // the step it is in (it writes a checkpoint and what it has, then exits
 // non-zero saying how to resume: cases/protocols/biaxial_checkpoint.cpp);
-// a second ends the process at once (the handler puts the default back).
+// a second of either kind ends the process at once (the handler puts both
+// defaults back).
 #pragma once
 
 #include <cstdint>
