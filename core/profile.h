@@ -8,7 +8,7 @@ namespace sb {
 
 struct StepProfile {
   double initialize = 0.0;         // s
-  double update_shapes = 0.0;      // s
+  double update_shapes = 0.0;      // s, at a step's start (shapes changed between steps); after the motion it is integrate's
   double update_broadphase = 0.0;  // s
   double contact_forces = 0.0;     // s
   double bond_forces = 0.0;        // s

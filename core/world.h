@@ -18,9 +18,10 @@
 //                      with a moment dashpot: those dashpots' moments solved
 //                      for with the step's new rates (world_dashpots.cpp)
 //   wall_work          only while tracking work: the walls' boundary work
-//   integrate          local damping, leapfrog update, walls move
-//   update_shapes      pebble positions from the moved bodies, so that
-//                      shapes are current between steps
+//   integrate          local damping, leapfrog update, walls move; each
+//                      range of bodies then places its shapes (pebble
+//                      positions, update_shapes(b0, b1)) in the same loop,
+//                      so that shapes are current between steps
 //   observe            only while tracking work: the dissipation observer,
 //                      then the energy check
 //                      (here step_index() and time() advance)
@@ -326,17 +327,29 @@ class World {
   // pair_set_ made afresh from the pair lists, with room for `spare` more keys.
   void rebuild_pair_keys(std::size_t spare);
   void update_shapes();
+  void update_shapes(std::size_t body_begin, std::size_t body_end);  // the shapes of these bodies
   void update_broadphase();
   void add_candidate(Index proxy_a, Index proxy_b);
   void compact_pairs();
   StepContext begin_step();
   void contact_forces(const StepContext& ctx);
-  // A contiguous range of the particle pairs and where its results go (the
-  // bodies' arrays, or one thread's buffers).
+  // A force and moment on a body outside the thread's own range, added
+  // after the threaded pass (World::particle_pass).
+  struct SpilledLoad {
+    Index body;
+    double moment;  // N m
+    Vec2 force;     // N
+  };
+  // A contiguous range of the particle pairs and where its results go: the
+  // bodies' arrays, directly for the bodies [own_lo, own_hi) and, when
+  // `spill` is set (a threaded pass), through `spill` for the others.
   struct ContactChunk {
     std::size_t k0 = 0, k1 = 0;
     Vec2* force = nullptr;
     double* moment = nullptr;
+    Index own_lo = 0, own_hi = 0;
+    SpilledLoad* spill = nullptr;  // room for two per pair of the chunk
+    std::size_t spilled = 0;
     std::vector<ContactRecord>* records = nullptr;        // when recording
     std::vector<DashpotRow>* rows = nullptr;              // when StepContext::implicit
     std::vector<ContactDissipation>* dissipation = nullptr;  // when observed
@@ -351,12 +364,17 @@ class World {
       bad_radius = r;
     }
   };
-  template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows>
+  template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows, bool kSplit>
   void particle_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist,
                          ContactChunk& chunk) const;
   template <class F>
   void particle_pass(F&& chunk_of, const StepContext& ctx);
   int threads_for(std::size_t items) const;
+  // Thread t's bodies [first, second) of n, in a loop split `t_count` ways:
+  // the contact pass's own ranges (body_split_) when it split as many ways,
+  // so that each thread's bodies stay in its core's cache from phase to
+  // phase; else n t / t_count.
+  std::pair<std::size_t, std::size_t> body_range(std::size_t t, std::size_t t_count) const;
   template <class Law, bool kWork, bool kRecord>
   void wall_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist, const StepContext& ctx);
   void bond_forces(const StepContext& ctx);
@@ -417,8 +435,9 @@ class World {
   std::vector<ContactDissipation> dissipation_;
   WorkTracker work_;
   // Per-thread buffers of the threaded loops (empty with one thread).
-  std::vector<std::vector<Vec2>> thread_force_;
-  std::vector<std::vector<double>> thread_moment_;
+  std::vector<std::vector<SpilledLoad>> thread_spill_;
+  std::vector<std::vector<std::size_t>> thread_moved_;  // update_broadphase: shapes that left their fat boxes
+  std::vector<Index> body_split_;  // the last threaded contact pass's body ranges: thread t owns [split[t], split[t+1])
   std::vector<std::vector<ContactRecord>> thread_records_;
   std::vector<std::vector<DashpotRow>> thread_rows_;
   // The implicit moment dashpots of the step (implicit_dashpots) and the

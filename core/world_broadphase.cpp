@@ -7,6 +7,9 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace sb {
 
@@ -142,13 +145,15 @@ void World::rebuild_pair_keys(std::size_t spare) {
 
 // --- phases --------------------------------------------------------------
 
-void World::update_shapes() {
+void World::update_shapes() { update_shapes(0, bodies_.pos.size()); }
+
+void World::update_shapes(std::size_t b0, std::size_t b1) {
   if (plain_ && bodies_.pos.size() == shapes_.body.size()) {
-    std::copy(bodies_.pos.begin(), bodies_.pos.end(), shapes_.world_pos.begin());
+    std::copy(bodies_.pos.begin() + b0, bodies_.pos.begin() + b1, shapes_.world_pos.begin() + b0);
     return;
   }
   // One rotation per body (its shapes are consecutive), not per shape.
-  for (std::size_t b = 0; b < bodies_.pos.size(); ++b) {
+  for (std::size_t b = b0; b < b1; ++b) {
     const auto s0 = static_cast<std::size_t>(bodies_.first_shape[b]);
     const auto n = static_cast<std::size_t>(bodies_.shape_count[b]);
     const Vec2& x = bodies_.pos[b];
@@ -191,12 +196,43 @@ void World::update_broadphase() {
   const Vec2* c = shapes_.world_pos.data();
   const double* r = shapes_.radius.data();
   const Index* proxy = shape_proxy_.data();
-  for (std::size_t s = 0; s < ns; ++s) {
-    const Aabb box{c[s] - Vec2(r[s], r[s]), c[s] + Vec2(r[s], r[s])};
-    if (bp_->left_fat_box(proxy[s], box)) [[unlikely]] {
-      bp_->move(proxy[s], box);
-      moved_.push_back(proxy[s]);
+  auto box_of = [c, r](std::size_t s) { return Aabb{c[s] - Vec2(r[s], r[s]), c[s] + Vec2(r[s], r[s])}; };
+  const int nt = threads_for(ns);
+  if (nt <= 1) {
+    for (std::size_t s = 0; s < ns; ++s) {
+      const Aabb box = box_of(s);
+      if (bp_->left_fat_box(proxy[s], box)) [[unlikely]] {
+        bp_->move(proxy[s], box);
+        moved_.push_back(proxy[s]);
+      }
     }
+  } else {
+    // The test (a read of the cached fat boxes) on every shape in one
+    // range per thread, the few moves after it in shape order: the same
+    // moves in the same order as on one thread.
+    const auto t_count = static_cast<std::size_t>(nt);
+    thread_moved_.resize(t_count);
+#pragma omp parallel num_threads(nt)
+    {
+#ifdef _OPENMP
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+#else
+      const std::size_t t = 0;
+#endif
+      std::vector<std::size_t>& mine = thread_moved_[t];
+      mine.clear();
+      // A plain disc's shape is its body: the thread's bodies (body_range).
+      const auto [s0, s1] = plain_ && ns == bodies_.pos.size() ? body_range(t, t_count)
+                                                                : std::pair{ns * t / t_count, ns * (t + 1) / t_count};
+      for (std::size_t s = s0; s < s1; ++s)
+        if (bp_->left_fat_box(proxy[s], box_of(s))) [[unlikely]]
+          mine.push_back(s);
+    }
+    for (const std::vector<std::size_t>& mine : thread_moved_)
+      for (std::size_t s : mine) {
+        bp_->move(proxy[s], box_of(s));
+        moved_.push_back(proxy[s]);
+      }
   }
   for (Index w = 0; w < walls_.size(); ++w) {
     if (!walls_.active[static_cast<std::size_t>(w)]) continue;

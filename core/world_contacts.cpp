@@ -38,26 +38,49 @@ int World::threads_for(std::size_t items) const {
 #endif
 }
 
-// The particle pairs in one chunk, or in one chunk per thread: each thread
-// sums its forces into its own buffers, then the buffers are added to the
-// bodies in thread order, so a run is repeatable for a given thread count.
-// The per-thread buffers are assigned in place every step: after the
-// first threaded step their storage is reused, nothing is allocated.
+std::pair<std::size_t, std::size_t> World::body_range(std::size_t t, std::size_t t_count) const {
+  const std::size_t n = bodies_.pos.size();
+  if (body_split_.size() == t_count + 1 && static_cast<std::size_t>(body_split_.back()) == n)
+    return {static_cast<std::size_t>(body_split_[t]), static_cast<std::size_t>(body_split_[t + 1])};
+  return {n * t / t_count, n * (t + 1) / t_count};
+}
+
+// The particle pairs in one chunk, or in one chunk per thread. The pass
+// starts the bodies' force and moment sums from zero.
+//
+// Threaded, thread t owns the bodies [R_t, R_t+1): it zeroes their sums
+// and adds to them directly; a load on a body outside its range goes to
+// its spill list, added after the pass in thread order. R_t is the body of
+// the first pair of thread t's chunk: the pairs are sorted by their first
+// shape (compact_pairs) and the shapes by place (a sample's discs are laid
+// out along a Morton curve), so most pairs have both bodies in their
+// thread's range and few spill (any partition is correct; this one only
+// makes spills rare). A run is repeatable for a given thread count: each
+// body's loads are summed in pair order within its owner, then the spills
+// in thread order. Nothing is allocated after the first threaded steps:
+// the spill lists keep their storage. (The pass used to sum into a full
+// force and moment buffer per thread, zeroed every step and reduced after:
+// three more sweeps over every body, which ate the second thread's gain.)
 template <class F>
 void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
   const std::size_t np = pp_.size();
   const int nt = threads_for(np);
   const bool record = ctx.record, work = ctx.track_work;
+  const std::size_t nb = bodies_.pos.size();
   auto finish = [this, work](const ContactChunk& c) {
     if (work) work_.add_contacts(c.work);
     if (c.bad_a >= 0) fail_overlap(c.bad_a, c.bad_b, c.bad_overlap, c.bad_radius);
   };
   if (nt <= 1) {
+    std::fill(bodies_.force.begin(), bodies_.force.end(), Vec2(0.0, 0.0));
+    std::fill(bodies_.moment.begin(), bodies_.moment.end(), 0.0);
     ContactChunk c;
     c.k0 = 0;
     c.k1 = np;
     c.force = bodies_.force.data();
     c.moment = bodies_.moment.data();
+    c.own_lo = 0;
+    c.own_hi = static_cast<Index>(nb);
     c.records = record ? &records_ : nullptr;
     c.dissipation = ctx.dissipation ? &dissipation_ : nullptr;
     c.rows = ctx.implicit ? &rows_ : nullptr;
@@ -66,14 +89,29 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
     finish(c);
     return;
   }
-  const std::size_t nb = bodies_.pos.size();
   const auto t_count = static_cast<std::size_t>(nt);
-  thread_force_.resize(t_count);
-  thread_moment_.resize(t_count);
+  thread_spill_.resize(t_count);
   thread_records_.resize(t_count);
   thread_dissipation_.resize(t_count);
   thread_rows_.resize(t_count);
   chunks_.assign(t_count, ContactChunk{});
+  Index lo = 0;
+  for (std::size_t t = 0; t < t_count; ++t) {
+    ContactChunk& c = chunks_[t];
+    c.k0 = np * t / t_count;
+    c.k1 = np * (t + 1) / t_count;
+    c.own_lo = lo;
+    if (t + 1 < t_count) {
+      const Index first = pp_[c.k1].a;  // the next chunk's first pair
+      lo = std::clamp(plain_ ? first : shapes_.body[static_cast<std::size_t>(first)], lo, static_cast<Index>(nb));
+    } else {
+      lo = static_cast<Index>(nb);
+    }
+    c.own_hi = lo;
+  }
+  body_split_.resize(t_count + 1);
+  for (std::size_t t = 0; t < t_count; ++t) body_split_[t] = chunks_[t].own_lo;
+  body_split_[t_count] = static_cast<Index>(nb);
 #pragma omp parallel num_threads(nt)
   {
 #ifdef _OPENMP
@@ -81,29 +119,30 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
 #else
     const std::size_t t = 0;
 #endif
-    thread_force_[t].assign(nb, Vec2(0.0, 0.0));
-    thread_moment_[t].assign(nb, 0.0);
+    ContactChunk& c = chunks_[t];
+    std::fill(bodies_.force.begin() + c.own_lo, bodies_.force.begin() + c.own_hi, Vec2(0.0, 0.0));
+    std::fill(bodies_.moment.begin() + c.own_lo, bodies_.moment.begin() + c.own_hi, 0.0);
+    std::vector<SpilledLoad>& spill = thread_spill_[t];
+    if (spill.size() < 2 * (c.k1 - c.k0) + 1) spill.resize(2 * (c.k1 - c.k0) + 1);
     thread_records_[t].clear();
     thread_dissipation_[t].clear();
     thread_rows_[t].clear();
-    ContactChunk& c = chunks_[t];
-    c.k0 = np * t / t_count;
-    c.k1 = np * (t + 1) / t_count;
-    c.force = thread_force_[t].data();
-    c.moment = thread_moment_[t].data();
+    c.force = bodies_.force.data();
+    c.moment = bodies_.moment.data();
+    c.spill = spill.data();
     c.records = record ? &thread_records_[t] : nullptr;
     c.dissipation = ctx.dissipation ? &thread_dissipation_[t] : nullptr;
     c.rows = ctx.implicit ? &thread_rows_[t] : nullptr;
     c.want_elastic = ctx.elastic_now;
     chunk_of(c);
   }
-#pragma omp parallel for num_threads(nt) schedule(static)
-  for (std::size_t i = 0; i < nb; ++i)
-    for (std::size_t t = 0; t < t_count; ++t) {
-      bodies_.force[i] += thread_force_[t][i];
-      bodies_.moment[i] += thread_moment_[t][i];
-    }
   for (std::size_t t = 0; t < t_count; ++t) {
+    const ContactChunk& c = chunks_[t];
+    for (std::size_t i = 0; i < c.spilled; ++i) {
+      const SpilledLoad& l = c.spill[i];
+      bodies_.force[static_cast<std::size_t>(l.body)] += l.force;
+      bodies_.moment[static_cast<std::size_t>(l.body)] += l.moment;
+    }
     // A row's record index was into its thread's records.
     const auto record_offset = static_cast<std::int64_t>(records_.size());
     for (DashpotRow& row : thread_rows_[t]) {
@@ -113,13 +152,12 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
     if (record) records_.insert(records_.end(), thread_records_[t].begin(), thread_records_[t].end());
     if (ctx.dissipation)
       dissipation_.insert(dissipation_.end(), thread_dissipation_[t].begin(), thread_dissipation_[t].end());
-    finish(chunks_[t]);
+    finish(c);
   }
 }
 
 void World::contact_forces(const StepContext& ctx) {
-  std::fill(bodies_.force.begin(), bodies_.force.end(), Vec2(0.0, 0.0));
-  std::fill(bodies_.moment.begin(), bodies_.moment.end(), 0.0);
+  // The bodies' sums start in particle_pass (each thread zeroes its own).
   std::fill(walls_.force.begin(), walls_.force.end(), Vec2(0.0, 0.0));
   std::fill(walls_.stiffness.begin(), walls_.stiffness.end(), 0.0);
   if (ctx.record) {
@@ -140,10 +178,16 @@ void World::contact_forces(const StepContext& ctx) {
         auto run = [&]<bool kWork, bool kRecord>() {
           auto chunk_of = [&](ContactChunk& c) {
             auto pass = [&]<bool kRows>() {
-              if (plain_)
-                particle_contacts<Law, true, kWork, kRecord, kRows>(table, h.pp, c);
+              auto split = [&]<bool kSplit>() {
+                if (plain_)
+                  particle_contacts<Law, true, kWork, kRecord, kRows, kSplit>(table, h.pp, c);
+                else
+                  particle_contacts<Law, false, kWork, kRecord, kRows, kSplit>(table, h.pp, c);
+              };
+              if (c.spill)
+                split.template operator()<true>();
               else
-                particle_contacts<Law, false, kWork, kRecord, kRows>(table, h.pp, c);
+                split.template operator()<false>();
             };
             if constexpr (Law::kHasMomentDashpot) {
               if (c.rows)
@@ -172,7 +216,7 @@ void World::contact_forces(const StepContext& ctx) {
       law_);
 }
 
-template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows>
+template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows, bool kSplit>
 void World::particle_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist,
                               ContactChunk& chunk) const {
   using History = typename Law::History;
@@ -205,11 +249,24 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
   Index acc_body = -1;
   Vec2 acc_f(0.0, 0.0);
   double acc_m = 0.0;
-  auto flush = [&]() {
-    if (acc_body >= 0) {
-      force[acc_body] += acc_f;
-      moment[acc_body] += acc_m;
+  // A load on a body: added, or (threaded, a body another thread owns)
+  // spilled. The unsigned compare tests own_lo <= body < own_hi at once.
+  [[maybe_unused]] const auto own_lo = chunk.own_lo;
+  [[maybe_unused]] const auto own_span = static_cast<std::size_t>(chunk.own_hi - chunk.own_lo);
+  [[maybe_unused]] SpilledLoad* spill = chunk.spill;
+  [[maybe_unused]] std::size_t spilled = 0;
+  auto add = [&](Index to, const Vec2& f, double m) {
+    if constexpr (kSplit) {
+      if (static_cast<std::size_t>(to - own_lo) >= own_span) [[unlikely]] {
+        spill[spilled++] = {to, m, f};
+        return;
+      }
     }
+    force[to] += f;
+    moment[to] += m;
+  };
+  auto flush = [&]() {
+    if (acc_body >= 0) add(acc_body, acc_f, acc_m);
   };
 
   for (std::size_t k = k_begin; k < k_end; ++k) {
@@ -313,9 +370,8 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
       }
     }
     acc_f -= fb;
-    force[bb] += fb;
     acc_m += ma;
-    moment[bb] += mb;
+    add(bb, fb, mb);
     if constexpr (kRecord) {
       chunk.records->push_back({a, b, contact_point(spos[a], rha, n), n, ov, o.fn, o.ft, o.m, o.sliding, bpos[bb] - bpos[ba]});
     }
@@ -338,6 +394,7 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
   }
   flush();
   chunk.work = work;
+  if constexpr (kSplit) chunk.spilled = spilled;
 }
 
 template <class Law, bool kWork, bool kRecord>

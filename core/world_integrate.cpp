@@ -1,6 +1,7 @@
 // The integrate phase: local damping, the leapfrog update of every body
-// (one range, or one range per thread), the walls' kinematic motion, and
-// the integrator's share of the energy bookkeeping.
+// (one range, or one range per thread) and of its shapes' places, the
+// walls' kinematic motion, and the integrator's share of the energy
+// bookkeeping.
 #include "core/world.h"
 
 #include <algorithm>
@@ -123,8 +124,10 @@ void World::integrate_range(std::size_t i0, std::size_t i1, PrevForces* prev, In
   part = {finite_sum, worst_move, {kinetic, damp_work, body_work, boundary}};
 }
 
-// Bodies in one range, or one range per thread; the partial sums are
-// combined in thread order (repeatable for a given thread count).
+// Bodies in one range, or one range per thread (the contact pass's: each
+// thread integrates the bodies whose forces it summed, World::body_range);
+// the partial sums are combined in thread order (repeatable for a given
+// thread count).
 template <bool kDamp, bool kWork, bool kRaised>
 void World::integrate_bodies() {
   const double dt = dt_;
@@ -133,15 +136,21 @@ void World::integrate_bodies() {
   if constexpr (kWork) prev = work_.prev_forces(n);
   const int nt = threads_for(n);
   IntegratePartial total;
+  // Each range's shapes follow their bodies in the same loop (on the
+  // thread that just moved them, in one parallel region: a region's start
+  // and end cost ~3 us on this two-core machine, a tenth of the threaded
+  // integration).
   if (nt <= 1) {
     integrate_range<kDamp, kWork, kRaised>(0, n, prev, total);
+    update_shapes(0, n);
   } else {
     integrate_parts_.assign(static_cast<std::size_t>(nt), IntegratePartial{});  // storage reused after the first step
 #pragma omp parallel for num_threads(nt) schedule(static, 1)
-    for (int t = 0; t < nt; ++t)
-      integrate_range<kDamp, kWork, kRaised>(n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt),
-                                    n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt), prev,
-                                    integrate_parts_[static_cast<std::size_t>(t)]);
+    for (int t = 0; t < nt; ++t) {
+      const auto [i0, i1] = body_range(static_cast<std::size_t>(t), static_cast<std::size_t>(nt));
+      integrate_range<kDamp, kWork, kRaised>(i0, i1, prev, integrate_parts_[static_cast<std::size_t>(t)]);
+      update_shapes(i0, i1);
+    }
     for (const IntegratePartial& p : integrate_parts_) {
       total.finite_sum += p.finite_sum;
       total.worst_move = std::max(total.worst_move, p.worst_move);

@@ -84,11 +84,7 @@ void World::step() {
   }
   {
     PhaseTimer t{profile_.integrate};
-    integrate(ctx);
-  }
-  {
-    PhaseTimer t{profile_.update_shapes};
-    update_shapes();
+    integrate(ctx);  // and the shapes' places (update_shapes of each range)
   }
   if (ctx.track_work) {
     PhaseTimer t{profile_.observe};

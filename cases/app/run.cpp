@@ -59,13 +59,15 @@ nlohmann::json run_case(CaseReader& r, const RunOptions& opts) {
   const CaseInfo info = read_case_info(r, kKinds);
   const nlohmann::json echo = echo_of(r);
   if (info.kind == "compression") {
-    const CompressionCase c = load_compression(r, info);
+    CompressionCase c = load_compression(r, info);
     r.finish();
+    c.world.threads = opts.threads;
     return run_compression(c, opts, echo);
   }
   if (info.kind == "biaxial") {
-    const BiaxialCase c = load_biaxial(r, info);
+    BiaxialCase c = load_biaxial(r, info);
     r.finish();
+    c.world.threads = opts.threads;
     return run_biaxial(c, opts, echo);
   }
   r.fail("case.kind", "unknown case kind");

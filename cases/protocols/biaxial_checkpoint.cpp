@@ -9,7 +9,7 @@
 // exactly, NaN included) of
 //   format, version   kFormat, kVersion
 //   source            the case as resolved: file name, text, --set list
-//   options           the checkpoint interval (steps, seconds)
+//   options           the checkpoint interval (steps, seconds), the threads
 //   protocol          the stage state (biaxial_states.cpp) as of the last
 //                     preparation stage finished
 //   shear             null, or the shearing state (biaxial_shear.cpp,
@@ -67,6 +67,7 @@ ResumeSource read_checkpoint_source(const std::filesystem::path& out) {
     r.source = {s.at("name").get<std::string>(), s.at("text").get<std::string>(), s.at("sets").get<std::vector<std::string>>()};
     r.checkpoint_every_steps = j.at("options").at("steps").get<std::int64_t>();
     r.checkpoint_every_s = j.at("options").at("seconds").get<double>();
+    r.threads = j.at("options").value("threads", 1);  // checkpoints before --threads: one
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw CaseError(file.string() + ": the run checkpoint is incomplete: " + e.what());
@@ -84,7 +85,8 @@ void BiaxialRun::write_checkpoint(const nlohmann::json* shear) {
   j["format"] = kFormat;
   j["version"] = kVersion;
   j["source"] = {{"name", opts_.source.name}, {"text", opts_.source.text}, {"sets", opts_.source.sets}};
-  j["options"] = {{"steps", opts_.checkpoint_every_steps}, {"seconds", opts_.checkpoint_every_s}};
+  j["options"] = {
+      {"steps", opts_.checkpoint_every_steps}, {"seconds", opts_.checkpoint_every_s}, {"threads", opts_.threads}};
   j["protocol"] = protocol_state(done_, stages_done_);
   j["shear"] = shear ? *shear : nlohmann::json(nullptr);
   const std::vector<std::uint8_t> cbor = nlohmann::json::to_cbor(j);

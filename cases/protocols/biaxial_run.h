@@ -137,6 +137,7 @@ struct ResumeSource {
   CaseSource source;
   std::int64_t checkpoint_every_steps = 0;
   double checkpoint_every_s = 0.0;  // s
+  int threads = 1;
 };
 ResumeSource read_checkpoint_source(const std::filesystem::path& out);
 

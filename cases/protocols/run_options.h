@@ -27,6 +27,11 @@ struct RunOptions {
   std::int64_t checkpoint_every_steps = 0;
   double checkpoint_every_s = 0.0;  // s
   CaseSource source{};
+  // OpenMP threads of the run's worlds (WorldSettings::threads). Not a case
+  // key: it changes no physics, only the round-off of the force sums
+  // (tests/test_determinism.cpp bounds it); a run repeats bit for bit at a
+  // given count, and a resumed run keeps its checkpoint's count.
+  int threads = 1;
   // `shearband resume`: continue the run of this checkpoint.
   std::filesystem::path resume_from{};
 };
