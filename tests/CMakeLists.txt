@@ -55,7 +55,35 @@ endif()
 add_test(NAME Resume.ARealRunKilledAndResumedGivesTheSameOutputs
          COMMAND sh ${PROJECT_SOURCE_DIR}/tests/test_resume_kill.sh $<TARGET_FILE:shearband> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Resume.ARealRunKilledAndResumedGivesTheSameOutputs PROPERTIES SKIP_RETURN_CODE 77)
+# `shearband sweep --slurm` against a real single-node Slurm the script
+# starts and stops (issue 15); skipped where Slurm and munge are not installed.
+add_test(NAME Sweep.SlurmArraysRunAndCollectTheSweep
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/test_sweep_slurm.sh $<TARGET_FILE:shearband> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Sweep.SlurmArraysRunAndCollectTheSweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # A failed write (a file-size limit standing for a full disk) stops the
 # run with a message and keeps an earlier run's complete results.
 add_test(NAME Outputs.AFailedWriteStopsTheRunAndKeepsEarlierResults
          COMMAND sh ${PROJECT_SOURCE_DIR}/tests/test_disk_full.sh $<TARGET_FILE:shearband> ${PROJECT_SOURCE_DIR})
+# Issue 17: README.md's key tables are `shearband keys --markdown` (the
+# script says how to regenerate them); the program installs into a prefix
+# and runs the installed quick case from elsewhere.
+add_test(NAME Keys.ReadmeKeyTablesAreTheKeysOutput
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/readme_keys.sh $<TARGET_FILE:shearband> ${PROJECT_SOURCE_DIR}/README.md)
+add_test(NAME Install.TheInstalledProgramRunsTheInstalledQuickCase
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/test_install.sh $<TARGET_FILE:shearband> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
+# Issue 17: one short run of the quick case with VTK files and a field
+# state every 1% (tests/vtk_run.sh, a fixture), read back by VTK's own
+# readers (python3-vtk9) and made into a movie checked with ffprobe (ffmpeg);
+# each skips (77) where its tool is not installed.
+add_test(NAME Vtk.QuickRunWithVtkAndAStateEveryPercent
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/vtk_run.sh $<TARGET_FILE:shearband> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/vtk_run)
+set_tests_properties(Vtk.QuickRunWithVtkAndAStateEveryPercent PROPERTIES FIXTURES_SETUP vtk_run)
+add_test(NAME Vtk.FilesReadBackWithVtksOwnReaders
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/test_vtk.sh $<TARGET_FILE:shearband> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/vtk_run)
+add_test(NAME Movie.OneFramePerStateAtTheSizeAsked
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/test_movie.sh $<TARGET_FILE:shearband> ${CMAKE_CURRENT_BINARY_DIR}/vtk_run)
+set_tests_properties(Vtk.FilesReadBackWithVtksOwnReaders Movie.OneFramePerStateAtTheSizeAsked PROPERTIES
+                     FIXTURES_REQUIRED vtk_run SKIP_RETURN_CODE 77)

@@ -6,6 +6,7 @@
 # Exit status 0 only if all pass.
 set -eu
 cd "$(dirname "$0")/.."
+SHEARBAND_WITH_TEST_PACKAGES=1
 . tests/deps.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake --preset release >/dev/null

@@ -1,6 +1,7 @@
 // Case files: bad input gets an error naming the key, the line and the
 // allowed range; overrides are validated like the file.
 #include "cases/app/run.h"
+#include "cases/app/sweep_spec.h"
 #include "cases/input/case_common.h"
 #include "cases/input/case_reader.h"
 
@@ -112,6 +113,10 @@ TEST(CaseReader, EveryShippedCaseFileValidates) {
     if (entry.path().extension() != ".toml") continue;
     SCOPED_TRACE(entry.path().string());
     auto r = CaseReader::from_file(entry.path().string());
+    if (r.has("sweep")) {  // a sweep file (cases/app/sweep_spec.h): each of its runs is a case
+      EXPECT_NO_THROW(check_runs(read_sweep(entry.path().string())));
+      continue;
+    }
     EXPECT_NO_THROW(check_case(r));
     ++files;
   }

@@ -27,7 +27,9 @@ namespace {
 
 const std::string kCase = std::string(SHEARBAND_SOURCE_DIR) + "/cases/quick/biaxial_membrane.toml";
 // 400 discs, membranes; shorter shearing (seven records) keeps a run near a second.
-const std::vector<std::string> kSets = {"shear.axial_strain=0.01"};
+// A field state every 0.3% and the VTK files (issue 17): the schedule and
+// the velocities of the kept peak state go through the checkpoint too.
+const std::vector<std::string> kSets = {"shear.axial_strain=0.01", "fields.every_strain=0.003", "output.vtk=true"};
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -1,9 +1,11 @@
 // shearband: command-line front end.
 //   shearband run <case.toml> --out <dir> [--set section.key=value ...] [--quiet]
-//                 [--checkpoint-every <steps>|<N>min|<N>s] [--force]
+//                 [--checkpoint-every <steps>|<N>min|<N>s] [--force] [--threads N]
 //   shearband resume <out-dir> [--quiet]
 //   shearband check <case.toml> [--set ...]
 //   shearband render <out-dir>
+//   shearband vtk <out-dir>
+//   shearband movie <out-dir> --field <name> --out band.mp4 [--fps N] [--width px --height px] [--range lo,hi]
 //   shearband bench [--threads N] [--n N] [--steps S] [--law none|<contact.law>]
 //                   [--clumps triangle|square] [--accumulators none|ledger|all] [--record-every N]
 //   shearband csl <run-dir> <run-dir> ... [--form log|power] [--p-ref Pa] [--out file.json]
@@ -12,16 +14,25 @@
 //   shearband converge --scene two_disc_impact|rolling_disc
 //   shearband stability [--fast] [--out table.md]
 //   shearband report <run-dir> ... --out <dir> [--title t] [--strips field ...]
+//   shearband keys [--markdown]
+//   shearband --version
+//   shearband sweep <sweep.toml> --out <dir> [--jobs N] [--check | --slurm [--no-wait] | --collect | --task I]
+//                   [--retry-failed] [--checkpoint-every ...] [--poll s] [--quiet]
 #include "cases/app/bench.h"
 #include "cases/app/compare_plot.h"
 #include "cases/app/converge.h"
 #include "cases/app/converge_scenes.h"
 #include "cases/app/csl.h"
+#include "cases/app/keys.h"
 #include "cases/app/report.h"
 #include "cases/app/run.h"
 #include "cases/app/stability.h"
+#include "cases/app/version.h"
+#include "cases/app/sweep.h"
 #include "cases/input/case_reader.h"
 #include "cases/outputs/biaxial_outputs.h"
+#include "cases/outputs/outputs_movie.h"
+#include "cases/outputs/outputs_vtk.h"
 #include "cases/outputs/output.h"
 #include "cases/protocols/biaxial_run.h"
 #include "cases/protocols/stop_request.h"
@@ -88,6 +99,7 @@ int run_and_report(sb::cases::CaseReader& r, const sb::cases::RunOptions& opts) 
 int main(int argc, char** argv) {
   CLI::App app{"shearband: 2D DEM for biaxial shear-band studies"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", sb::cases::version_line(), "the version and the source revision it was built from");
 
   std::string case_file, out_dir;
   std::vector<std::string> sets;
@@ -103,6 +115,11 @@ int main(int argc, char** argv) {
                   "write <out>/checkpoint.bin every so many shearing steps (50000) or wall time (10min, 600s), and at "
                   "each preparation stage's end; SIGINT/SIGTERM always write one");
   run->add_flag("--force", force, "write over another run's results in --out");
+  int threads = 1;
+  run->add_option("--threads", threads,
+                  "OpenMP threads (a run repeats bit for bit at a given count; between counts the force sums' "
+                  "round-off differs; resume keeps the count)")
+      ->check(CLI::Range(1, 256));
 
   std::string resume_dir;
   auto* resume = app.add_subcommand("resume", "continue a run stopped by a signal (or killed) from its checkpoint");
@@ -116,6 +133,29 @@ int main(int argc, char** argv) {
   std::string render_dir;
   auto* render = app.add_subcommand("render", "redraw the figures of a finished run from its saved fields");
   render->add_option("out", render_dir, "output directory of a run")->required()->check(CLI::ExistingDirectory);
+
+  std::string vtk_dir;
+  auto* vtk = app.add_subcommand("vtk", "write a finished run's saved field states as VTK files for ParaView "
+                                        "(<out>/vtk/states.pvd)");
+  vtk->add_option("out", vtk_dir, "output directory of a run")->required()->check(CLI::ExistingDirectory);
+
+  sb::cases::MovieOptions movie_opts;
+  std::string movie_run, movie_out;
+  std::vector<double> movie_range;
+  auto* movie = app.add_subcommand("movie", "a per-grain field of a finished run's saved states as an MP4 (ffmpeg), "
+                                            "one colour scale for all frames");
+  movie->add_option("out-dir", movie_run, "output directory of a run")->required()->check(CLI::ExistingDirectory);
+  movie->add_option("--field", movie_opts.field, "effective_strain, shear_strain, volumetric_strain, d2min or rotation")
+      ->required();
+  movie->add_option("--out,-o", movie_out, "the MP4 file to write")->required();
+  movie->add_option("--fps", movie_opts.fps, "frames per second")->check(CLI::Range(1, 120));
+  movie->add_option("--width", movie_opts.width, "px, even")->check(CLI::Range(200, 8000));
+  movie->add_option("--height", movie_opts.height, "px, even")->check(CLI::Range(200, 8000));
+  movie->add_option("--supersample", movie_opts.supersample, "anti-aliasing, 1..8")->check(CLI::Range(1, 8));
+  movie->add_option("--range", movie_range, "colour range lo,hi in the plotted units (default: the 2-98 percentile "
+                                            "of every frame's values)")
+      ->expected(2)
+      ->delimiter(',');
 
   sb::cases::BenchOptions bench_opts;
   auto* bench = app.add_subcommand("bench", "throughput benchmark; prints a JSON line last");
@@ -188,6 +228,36 @@ int main(int argc, char** argv) {
   report->add_option("--strips", report_opts.strip_fields,
                      "fields whose strips (<field>_strip.png) are copied beside report.md (default: effective_strain; none: no copies)");
 
+  sb::cases::SweepOptions sweep_opts;
+  std::size_t sweep_task = 0;
+  auto* sweep = app.add_subcommand("sweep", "a parameter study: the runs of a sweep file on a local pool (--jobs) or "
+                                            "as a Slurm job array (--slurm), gathered into <out>/sweep.csv, report, csl");
+  sweep->add_option("sweep", sweep_opts.file, "sweep file (TOML)")->required()->check(CLI::ExistingFile);
+  sweep->add_option("--out,-o", sweep_opts.out, "the sweep's folder (runs/<name>/, sweep.csv, report/, csl.json)")
+      ->required();
+  sweep->add_option("--jobs,-j", sweep_opts.jobs, "runs at once on this machine")->check(CLI::Range(1, 1024));
+  auto* sweep_check = sweep->add_flag("--check", sweep_opts.check, "validate every run and list them; run nothing");
+  auto* sweep_slurm = sweep->add_flag("--slurm", sweep_opts.slurm, "submit the runs not done as a Slurm job array "
+                                                                   "(<out>/slurm/array.sh), follow it, collect");
+  sweep->add_flag("!--no-wait", sweep_opts.wait, "with --slurm: return once submitted")->needs(sweep_slurm);
+  sweep->add_option("--poll", sweep_opts.poll_s, "with --slurm: seconds between squeue calls")
+      ->check(CLI::Range(0.1, 3600.0));
+  auto* sweep_collect = sweep->add_flag("--collect", sweep_opts.collect,
+                                        "gather the finished runs into sweep.csv, report and csl; run nothing");
+  auto* sweep_task_opt = sweep->add_option("--task", sweep_task, "run only run <i> of the sweep, in place (a Slurm "
+                                                                 "array task: $SLURM_ARRAY_TASK_ID)");
+  sweep_check->excludes(sweep_slurm, sweep_collect, sweep_task_opt);
+  sweep_slurm->excludes(sweep_collect, sweep_task_opt);
+  sweep_collect->excludes(sweep_task_opt);
+  sweep->add_flag("--retry-failed", sweep_opts.retry_failed, "run the runs that failed before again");
+  sweep->add_option("--checkpoint-every", sweep_opts.checkpoint_every, "passed on to each run (see run)");
+  sweep->add_flag("--quiet,-q", sweep_opts.quiet, "no progress line on stderr");
+
+  bool keys_as_markdown = false;
+  auto* keys = app.add_subcommand("keys", "every case key: type, default, allowed range, unit, when it is read and "
+                                          "the paper it comes from");
+  keys->add_flag("--markdown", keys_as_markdown, "as Markdown tables (README.md's key tables are this output)");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -196,6 +266,7 @@ int main(int argc, char** argv) {
       opts.source = sb::cases::case_source(case_file, sets);
       auto r = sb::cases::reader_of(opts.source);
       if (!checkpoint_every.empty()) parse_checkpoint_every(checkpoint_every, opts);
+      opts.threads = threads;
       sb::cases::refuse_used_out(out_dir, force);
       sb::cases::install_stop_handlers();
       return run_and_report(r, opts);
@@ -205,6 +276,7 @@ int main(int argc, char** argv) {
       sb::cases::RunOptions opts{resume_dir, quiet};
       opts.checkpoint_every_steps = src.checkpoint_every_steps;
       opts.checkpoint_every_s = src.checkpoint_every_s;
+      opts.threads = src.threads;
       opts.source = src.source;
       opts.resume_from = sb::cases::checkpoint_file(resume_dir);
       sb::cases::install_stop_handlers();
@@ -215,6 +287,16 @@ int main(int argc, char** argv) {
       std::printf("%s: ok\n", case_file.c_str());
     } else if (*render) {
       sb::cases::render_outputs(render_dir);
+    } else if (*vtk) {
+      std::printf("%s\n", sb::cases::vtk_outputs(vtk_dir).c_str());
+    } else if (*movie) {
+      movie_opts.run = movie_run;
+      movie_opts.out = movie_out;
+      if (!movie_range.empty()) {
+        if (!(movie_range[0] < movie_range[1])) throw sb::cases::CaseError("--range lo,hi: needs lo < hi");
+        movie_opts.range = std::make_pair(movie_range[0], movie_range[1]);
+      }
+      std::printf("%s\n", sb::cases::write_movie(movie_opts).dump().c_str());
     } else if (*csl) {
       const auto j = sb::cases::fit_csl_runs(csl_opts);
       if (!csl_out.empty()) sb::cases::write_json(csl_out, j);
@@ -237,8 +319,22 @@ int main(int argc, char** argv) {
         std::printf("%s", sb::cases::converge_table(conv_opts.knob.key, r).c_str());
         std::printf("%s\n", (conv_opts.out / "converge.csv").c_str());
       }
+    } else if (*keys) {
+      const auto rows = sb::cases::key_reference();
+      std::fputs((keys_as_markdown ? sb::cases::keys_markdown(rows) : sb::cases::keys_text(rows)).c_str(), stdout);
     } else if (*stability) {
       return sb::cases::stability_command(stability_opts);
+    } else if (*sweep) {
+      if (!sweep_opts.checkpoint_every.empty()) {
+        sb::cases::RunOptions probe;  // the runs' own check, once here rather than in every run
+        parse_checkpoint_every(sweep_opts.checkpoint_every, probe);
+      }
+      if (*sweep_task_opt) sweep_opts.task = sweep_task;
+      // The runs are started with this very executable.
+      std::error_code ec;
+      sweep_opts.exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+      if (ec) sweep_opts.exe = std::filesystem::absolute(argv[0]).string();
+      return sb::cases::sweep_command(sweep_opts);
     } else if (*bench) {
       bench_opts.quiet = quiet;
       const auto j = sb::cases::run_bench(bench_opts);

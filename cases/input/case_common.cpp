@@ -6,11 +6,12 @@ namespace sb::cases {
 
 CaseInfo read_case_info(CaseReader& r, const std::vector<std::string>& kinds) {
   CaseInfo c;
-  c.name = r.text("case.name", "");
+  if (!r.has("case.name")) r.fail("case.name", "required: a short name for the case");
+  c.name = r.text("case.name");
   if (c.name.empty()) r.fail("case.name", "required: a short name for the case");
   c.kind = r.choice("case.kind", kinds.front(), kinds);
   c.description = r.text("case.description", "");
-  c.seed = static_cast<std::uint64_t>(r.integer("case.seed", 1, 0, INT64_MAX));
+  c.seed = static_cast<std::uint64_t>(r.integer("case.seed", 1, 0, INT64_MAX, "random seed"));
   r.accept_table("case.notes");  // free-form notes, echoed only
   r.accept_table("case.reference");  // reference numbers kept beside the case
   return c;
@@ -48,12 +49,32 @@ std::string unit_of(const K& k) {
   return std::string(k.unit) == "-" ? "dimensionless" : std::string(k.unit);
 }
 
+// A key that takes a number or a word (rolling_stiffness = "bardet_huang"):
+// the reference says so, since the reading call sees one of them. fallback:
+// "word" when the word is the default, "" to keep the number's.
+void note_word_key(CaseReader& r, const std::string& key, const char* word, const std::string& fallback, Range range,
+                   const std::string& unit) {
+  std::string quoted = "\"";  // (not "\"" + std::string(word): g++ 12 warns falsely, -Wstringop-overflow)
+  quoted.append(word).append("\"");
+  r.document(key,
+             {"number or " + quoted, fallback == "word" ? quoted : fallback, range.interval() + " or " + quoted, unit});
+}
+
 // One part's keys (core/law_keys.h) under table `sec`; a missing key keeps
-// the value `p` holds (the part's fallback, or the base table's).
+// the value `p` holds (the part's fallback, or that of the table `base`
+// it inherits from; "" for none).
 template <class Part>
-void read_part(CaseReader& r, const std::string& sec, typename Part::Params& p, bool inherited) {
+void read_part(CaseReader& r, const std::string& sec, typename Part::Params& p, const std::string& base) {
+  const bool inherited = !base.empty();
+  const std::string from_base = "[" + base + "]'s";  // the key reference's default of an inherited key
   for (const auto& k : Part::kNumbers) {
     const std::string key = sec + "." + k.name;
+    if (k.word) {
+      const std::string fallback = inherited ? from_base : p.*k.word_flag ? "word" : "";
+      note_word_key(r, key, k.word, fallback, range_of(k.range), unit_of(k));
+    } else if (inherited) {
+      r.document(key, {"", from_base, "", ""});
+    }
     if (k.word && r.has(key) && r.table().at_path(key).node()->is_string()) {
       r.choice(key, k.word, {k.word});
       p.*k.word_flag = true;
@@ -67,7 +88,10 @@ void read_part(CaseReader& r, const std::string& sec, typename Part::Params& p, 
       if (k.word && given) p.*k.word_flag = false;
     }
   }
-  for (const auto& k : Part::kSwitches) p.*k.member = r.boolean(sec + "." + k.name, p.*k.member);
+  for (const auto& k : Part::kSwitches) {
+    p.*k.member = r.boolean(sec + "." + k.name, p.*k.member);
+    if (inherited) r.document(sec + "." + k.name, {"", from_base, "", ""});
+  }
 }
 
 // The part's own fallbacks (a table that inherits nothing).
@@ -79,6 +103,7 @@ typename Part::Params fallbacks() {
   return p;
 }
 
+// `base`: the values of the table [contact] that `sec` inherits from (null: none).
 template <class Law>
 typename Law::Params read_pair(CaseReader& r, const std::string& sec, const typename Law::Params* base) {
   typename Law::Params p;
@@ -89,9 +114,10 @@ typename Law::Params read_pair(CaseReader& r, const std::string& sec, const type
     p.tangential = fallbacks<typename Law::TangentialPart>();
     p.rolling = fallbacks<typename Law::RollingPart>();
   }
-  read_part<typename Law::NormalPart>(r, sec, p.normal, base != nullptr);
-  read_part<typename Law::TangentialPart>(r, sec, p.tangential, base != nullptr);
-  read_part<typename Law::RollingPart>(r, sec, p.rolling, base != nullptr);
+  const std::string from = base ? "contact" : "";
+  read_part<typename Law::NormalPart>(r, sec, p.normal, from);
+  read_part<typename Law::TangentialPart>(r, sec, p.tangential, from);
+  read_part<typename Law::RollingPart>(r, sec, p.rolling, from);
   return p;
 }
 
@@ -103,6 +129,7 @@ LawTable<Law> read_table(CaseReader& r, const std::string& rule) {
   Params smooth = grain;
   smooth.tangential.mu = 0.0;  // side walls are frictionless unless [contact.side_wall] says otherwise
   const Params side = read_pair<Law>(r, "contact.side_wall", &smooth);
+  r.document("contact.side_wall.friction", {"", "0", "", ""});
   const Params membrane = read_pair<Law>(r, "contact.membrane", &grain);
   auto pair_of = [&](const Params& a, const Params& own) {
     Params p = own;
@@ -140,7 +167,7 @@ AnyLawTable read_contact(CaseReader& r) {
 
 OutputSpec read_output(CaseReader& r) {
   OutputSpec o;
-  o.record_every = r.integer("output.record_every", 1000, 1, INT64_MAX);
+  o.record_every = r.integer("output.record_every", 1000, 1, INT64_MAX, "steps between series rows");
   o.progress_every = r.number("output.progress_every", 2.0, Range::positive(), "s");
   return o;
 }

@@ -1,6 +1,9 @@
 #include "cases/input/case_reader.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -8,11 +11,21 @@ namespace sb::cases {
 
 namespace {
 
+// The shortest text that reads back as v: 0.5, 2600, 8e6, 1e-5.
 std::string fmt_number(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
+  char buf[64];
+  const double a = std::fabs(v);
+  const bool sci = a != 0.0 && (a >= 1e5 || a < 1e-3);
+  const auto format = sci ? std::chars_format::scientific : std::chars_format::fixed;
+  const auto end = std::to_chars(buf, buf + sizeof buf, v, format).ptr;
+  std::string s(buf, end);
+  if (const auto e = s.find('e'); e != std::string::npos) {  // 8e+06 -> 8e6
+    std::string exp = s.substr(e + 1);
+    const bool neg = exp[0] == '-';
+    exp.erase(0, exp.find_first_not_of("+-0"));
+    s = s.substr(0, e + 1) + (neg ? "-" : "") + exp;
+  }
+  return s;
 }
 
 std::string describe_value(const toml::node& n) {
@@ -28,15 +41,46 @@ std::string describe_value(const toml::node& n) {
   return s.str();
 }
 
+std::string integer_interval(std::int64_t lo, std::int64_t hi) {
+  if (hi == INT64_MAX) return ">= " + std::to_string(lo);
+  return "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
+// "stage[2].x" -> "stage[].x": one key for every element of an array of tables.
+std::string key_pattern(std::string_view path) {
+  std::string out;
+  bool in_index = false;
+  for (const char c : path) {
+    if (c == '[') in_index = true;
+    if (c == ']') in_index = false;
+    if (!in_index || c == '[') out += c;
+  }
+  return out;
+}
+
+// The non-empty fields of `note` replace those of `q` (a KeyQuery or a KeyNote).
+template <class T>
+void overlay(T& q, const KeyNote& note) {
+  for (auto [field, value] : {std::pair{&q.type, &note.type}, {&q.fallback, &note.fallback},
+                              {&q.allowed, &note.allowed}, {&q.unit, &note.unit}})
+    if (!value->empty()) *field = *value;
+}
+
 }  // namespace
+
+std::string Range::interval() const {
+  const bool has_lo = lo > -1e299, has_hi = hi < 1e299;
+  if (has_lo && has_hi)
+    return (lo_open ? "(" : "[") + fmt_number(lo) + ", " + fmt_number(hi) + (hi_open ? ")" : "]");
+  if (has_lo) return (lo_open ? "> " : ">= ") + fmt_number(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + fmt_number(hi);
+  return "any";
+}
 
 std::string Range::describe() const {
   const bool has_lo = lo > -1e299, has_hi = hi < 1e299;
-  if (has_lo && has_hi)
-    return std::string("must be in ") + (lo_open ? "(" : "[") + fmt_number(lo) + ", " + fmt_number(hi) +
-           (hi_open ? ")" : "]");
-  if (has_lo) return std::string("must be ") + (lo_open ? "> " : ">= ") + fmt_number(lo);
-  if (has_hi) return std::string("must be ") + (hi_open ? "< " : "<= ") + fmt_number(hi);
+  if (has_lo && has_hi) return "must be in " + interval();
+  if (has_lo || has_hi) return "must be " + interval();
   return "any number";
 }
 
@@ -131,11 +175,17 @@ void CaseReader::set(std::string_view assignment) {
 }
 
 double CaseReader::number(std::string_view path, double fallback, Range r, std::string_view unit) {
+  record(path, "number", fmt_number(fallback), r.interval(), unit);
   if (!has(path)) return fallback;
-  return number(path, r, unit);
+  return read_number(path, r, unit);
 }
 
 double CaseReader::number(std::string_view path, Range r, std::string_view unit) {
+  record(path, "number", "required", r.interval(), unit);
+  return read_number(path, r, unit);
+}
+
+double CaseReader::read_number(std::string_view path, Range r, std::string_view unit) {
   use(path);
   const toml::node* n = find(path);
   if (!n) throw CaseError(name_ + ": " + std::string(path) + ": required key missing (" + std::string(unit) + ")");
@@ -151,7 +201,20 @@ double CaseReader::number(std::string_view path, Range r, std::string_view unit)
   return v;
 }
 
-std::int64_t CaseReader::integer(std::string_view path, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
+std::int64_t CaseReader::integer(std::string_view path, std::int64_t fallback, std::int64_t lo, std::int64_t hi,
+                                 std::string_view unit) {
+  record(path, "integer", std::to_string(fallback), integer_interval(lo, hi), unit);
+  return read_integer(path, fallback, lo, hi);
+}
+
+std::int64_t CaseReader::integer(std::string_view path, std::int64_t lo, std::int64_t hi, std::string_view unit) {
+  record(path, "integer", "required", integer_interval(lo, hi), unit);
+  if (!has(path))
+    throw CaseError(name_ + ": " + std::string(path) + ": required key missing (" + std::string(unit) + ")");
+  return read_integer(path, 0, lo, hi);
+}
+
+std::int64_t CaseReader::read_integer(std::string_view path, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
   use(path);
   const toml::node* n = find(path);
   if (!n) return fallback;
@@ -163,6 +226,7 @@ std::int64_t CaseReader::integer(std::string_view path, std::int64_t fallback, s
 }
 
 bool CaseReader::boolean(std::string_view path, bool fallback) {
+  record(path, "boolean", fallback ? "true" : "false", "", "");
   use(path);
   const toml::node* n = find(path);
   if (!n) return fallback;
@@ -172,6 +236,17 @@ bool CaseReader::boolean(std::string_view path, bool fallback) {
 }
 
 std::string CaseReader::text(std::string_view path, std::string fallback) {
+  record(path, "string", '"' + fallback + '"', "", "");
+  return read_text(path, std::move(fallback));
+}
+
+std::string CaseReader::text(std::string_view path) {
+  record(path, "string", "required", "", "");
+  if (!has(path)) throw CaseError(name_ + ": " + std::string(path) + ": required key missing (a string)");
+  return read_text(path, "");
+}
+
+std::string CaseReader::read_text(std::string_view path, std::string fallback) {
   use(path);
   const toml::node* n = find(path);
   if (!n) return fallback;
@@ -181,7 +256,10 @@ std::string CaseReader::text(std::string_view path, std::string fallback) {
 }
 
 std::string CaseReader::choice(std::string_view path, std::string fallback, const std::vector<std::string>& allowed) {
-  const std::string v = text(path, std::move(fallback));
+  std::string options;
+  for (const auto& a : allowed) options += (options.empty() ? "\"" : " | \"") + a + "\"";
+  record(path, "string", '"' + fallback + '"', options, "");
+  const std::string v = read_text(path, std::move(fallback));
   for (const auto& a : allowed)
     if (a == v) return v;
   std::string list;
@@ -190,16 +268,39 @@ std::string CaseReader::choice(std::string_view path, std::string fallback, cons
 }
 
 Vec2 CaseReader::vec2(std::string_view path, Vec2 fallback, std::string_view unit) {
+  record(path, "[x, y]", "[" + fmt_number(fallback.x()) + ", " + fmt_number(fallback.y()) + "]", "", unit);
   if (!has(path)) {
     use(path);
     return fallback;
   }
-  const auto v = numbers(path, Range{}, unit);
+  const auto v = read_numbers(path, Range{}, unit);
+  if (v.size() != 2) fail(path, "must be a pair [x, y] (" + std::string(unit) + ")");
+  return {v[0], v[1]};
+}
+
+Vec2 CaseReader::vec2(std::string_view path, std::string_view unit) {
+  record(path, "[x, y]", "required", "", unit);
+  const auto v = read_numbers(path, Range{}, unit);
   if (v.size() != 2) fail(path, "must be a pair [x, y] (" + std::string(unit) + ")");
   return {v[0], v[1]};
 }
 
 std::vector<double> CaseReader::numbers(std::string_view path, Range r, std::string_view unit) {
+  record(path, "array of numbers", "required", r.interval() == "any" ? "" : "each " + r.interval(), unit);
+  return read_numbers(path, r, unit);
+}
+
+std::vector<double> CaseReader::numbers(std::string_view path, std::vector<double> fallback, Range r,
+                                        std::string_view unit) {
+  std::string shown;
+  for (const double v : fallback) shown += (shown.empty() ? "" : ", ") + fmt_number(v);
+  record(path, "array of numbers", fallback.empty() ? "none" : "[" + shown + "]",
+         r.interval() == "any" ? "" : "each " + r.interval(), unit);
+  if (!has(path)) return fallback;
+  return read_numbers(path, r, unit);
+}
+
+std::vector<double> CaseReader::read_numbers(std::string_view path, Range r, std::string_view unit) {
   use(path);
   const toml::node* n = find(path);
   if (!n) throw CaseError(name_ + ": " + std::string(path) + ": required key missing (" + std::string(unit) + ")");
@@ -221,6 +322,7 @@ std::vector<double> CaseReader::numbers(std::string_view path, Range r, std::str
 }
 
 std::size_t CaseReader::table_count(std::string_view path) const {
+  record(path, "array of tables", "none", "", "");
   const toml::node* n = find(path);
   if (!n) return 0;
   auto arr = n->as_array();
@@ -228,7 +330,10 @@ std::size_t CaseReader::table_count(std::string_view path) const {
   return arr->size();
 }
 
-void CaseReader::accept_table(std::string_view path) { use(path); }
+void CaseReader::accept_table(std::string_view path) {
+  record(path, "table", "none", "any keys, echoed", "");
+  use(path);
+}
 
 void CaseReader::collect_unused(const toml::node& n, const std::string& prefix, std::vector<std::string>& out) const {
   if (used_.count(prefix)) return;
@@ -251,6 +356,37 @@ void CaseReader::finish() const {
   for (const auto& k : unused) msg += "\n  " + where(k) + ": unknown key";
   throw CaseError(name_ + ": " + std::to_string(unused.size()) + " unknown key(s) (misspelt, or not used by this case):" +
                   msg);
+}
+
+void CaseReader::record(std::string_view path, std::string type, std::string fallback, std::string allowed,
+                        std::string_view unit) const {
+  KeyQuery q{key_pattern(path), std::move(type), std::move(fallback), std::move(allowed), std::string(unit)};
+  for (KeyQuery& e : queries_) {
+    if (e.path != q.path) continue;
+    if (e == q) return;
+    if (e.type.empty()) {  // the place a note took (document() before the read)
+      e = q;
+      return;
+    }
+  }
+  queries_.push_back(std::move(q));
+}
+
+void CaseReader::document(std::string_view path, const KeyNote& note) {
+  const std::string p = key_pattern(path);
+  overlay(notes_[p], note);
+  for (const KeyQuery& e : queries_)
+    if (e.path == p) return;
+  queries_.push_back(KeyQuery{p, "", "", "", ""});  // keeps the key's place in the reading order
+}
+
+std::vector<KeyQuery> CaseReader::queries() const {
+  std::vector<KeyQuery> out;
+  for (KeyQuery q : queries_) {
+    if (auto it = notes_.find(q.path); it != notes_.end()) overlay(q, it->second);
+    if (std::find(out.begin(), out.end(), q) == out.end()) out.push_back(std::move(q));
+  }
+  return out;
 }
 
 }  // namespace sb::cases

@@ -59,6 +59,7 @@ std::string quoted_list(const std::vector<std::string>& names) {
 // node is read here and marked used). Returned in `allowed` order.
 std::vector<std::string> read_names(CaseReader& r, const std::string& path, const std::vector<std::string>& allowed,
                                     const std::vector<std::string>& fallback) {
+  r.document(path, {"array of names", "every one available", "any of " + quoted_list(allowed), ""});
   const toml::node* n = r.table().at_path(path).node();
   if (!n) return fallback;
   r.accept_table(path);
@@ -103,14 +104,16 @@ std::shared_ptr<const OutputsSpec> read_outputs_spec(CaseReader& r) {
     s.fields = read_names(r, "fields.names", field_names(), all_fields);
     if (s.has_field("energy_ratios") && !energy)
       r.fail("fields.names", "\"energy_ratios\" needs the energy ledger (output.energy = true)");
-    if (r.has("fields.strains")) {
-      s.strains = r.numbers("fields.strains", Range::closed(0.0, 0.5), "axial strain");
-      std::sort(s.strains.begin(), s.strains.end());
-      for (std::size_t i = 1; i < s.strains.size(); ++i)
-        if (strain_tag(s.strains[i]) == strain_tag(s.strains[i - 1]))
-          r.fail("fields.strains", "two strains share the file tag " + strain_tag(s.strains[i]) +
-                                       " (4 decimals): give distinct values");
-    }
+    s.strains = r.numbers("fields.strains", {}, Range::closed(0.0, 0.5), "axial strain");
+    std::sort(s.strains.begin(), s.strains.end());
+    for (std::size_t i = 1; i < s.strains.size(); ++i)
+      if (strain_tag(s.strains[i]) == strain_tag(s.strains[i - 1]))
+        r.fail("fields.strains", "two strains share the file tag " + strain_tag(s.strains[i]) +
+                                     " (4 decimals): give distinct values");
+    // The tags have 4 decimals: a finer schedule would repeat them.
+    s.every_strain = r.number("fields.every_strain", 0.0, Range::closed(0.0, 0.5), "axial strain, 0 = off");
+    if (s.every_strain > 0.0 && s.every_strain < 1e-4)
+      r.fail("fields.every_strain", "must be 0 (off) or at least 1e-4 (the state tags have 4 decimals)");
     s.peak = r.boolean("fields.peak", true);
     s.end = r.boolean("fields.end", true);
     const toml::node* nb = r.table().at_path("fields.neighbours").node();
@@ -118,14 +121,20 @@ std::shared_ptr<const OutputsSpec> read_outputs_spec(CaseReader& r) {
       s.neighbour_radius = r.number("fields.neighbours", Range::positive(), "m, cutoff between grain centres");
     else if (r.text("fields.neighbours", "contacts") != "contacts")
       r.fail("fields.neighbours", "must be \"contacts\" or a cutoff radius (m, > 0)");
+    r.document("fields.neighbours",
+               {"string or number", "\"contacts\"", "\"contacts\" or > 0", "m, cutoff between grain centres"});
     s.pixel = r.number("fields.pixel", 0.8e-3, Range::positive(), "m, dissipation-map pixel (001 §4.3)");
-    s.sectors = static_cast<int>(r.integer("fields.sectors", 36, 2, 3600));
+    s.sectors = static_cast<int>(r.integer("fields.sectors", 36, 2, 3600, "over 360 deg, even"));
     if (s.sectors % 2) r.fail("fields.sectors", "must be even (a direction and its opposite share the work)");
     s.energy_increment =
         r.number("fields.energy_increment", 0.003, {0.0, 0.5, true, false}, "axial strain (001 Fig. 5: 0.003)");
   }
   s.anisotropy = r.boolean("fields.anisotropy", true);
   s.statistics = r.boolean("fields.statistics", false);
+  s.vtk = r.boolean("output.vtk", false);
+  if (s.vtk && !s.writes_states())
+    r.fail("output.vtk", "writes the field states: give [fields] with strains, every_strain, peak or end and a "
+                         "per-state field");
 
   // [figures]
   if (!r.has("figures")) return spec;
@@ -144,15 +153,14 @@ std::shared_ptr<const OutputsSpec> read_outputs_spec(CaseReader& r) {
         r.fail("figures.names", "\"" + f + "\" is drawn from the field \"" + need + "\": add it to fields.names");
       r.fail("figures.names", "\"" + f + "\" is drawn per state: give fields.strains, fields.peak or fields.end and a per-state field");
     }
-  s.width = static_cast<int>(r.integer("figures.width", 1200, 200, 8000));
-  s.height = static_cast<int>(r.integer("figures.height", 1600, 200, 8000));
-  s.supersample = static_cast<int>(r.integer("figures.supersample", 4, 1, 8));
-  if (r.has("figures.percentiles")) {
-    const auto p = r.numbers("figures.percentiles", Range::closed(0.0, 100.0), "percent");
-    if (p.size() != 2 || !(p[0] < p[1])) r.fail("figures.percentiles", "must be [lo, hi] with lo < hi (percent)");
-    s.percentile_lo = p[0];
-    s.percentile_hi = p[1];
-  }
+  s.width = static_cast<int>(r.integer("figures.width", 1200, 200, 8000, "px"));
+  s.height = static_cast<int>(r.integer("figures.height", 1600, 200, 8000, "px"));
+  s.supersample = static_cast<int>(r.integer("figures.supersample", 4, 1, 8, "times, anti-aliasing"));
+  const auto p =
+      r.numbers("figures.percentiles", {s.percentile_lo, s.percentile_hi}, Range::closed(0.0, 100.0), "percent");
+  if (p.size() != 2 || !(p[0] < p[1])) r.fail("figures.percentiles", "must be [lo, hi] with lo < hi (percent)");
+  s.percentile_lo = p[0];
+  s.percentile_hi = p[1];
   if (r.has("figures.range")) {
     if (!r.table().at_path("figures.range").is_table())
       r.fail("figures.range", "must be a section [figures.range] of field = [lo, hi]");
@@ -160,13 +168,13 @@ std::shared_ptr<const OutputsSpec> read_outputs_spec(CaseReader& r) {
     ranged.push_back("dissipation");
     for (const auto& f : ranged) {
       const std::string path = "figures.range." + f;
+      const auto v = r.numbers(path, {}, Range{}, "plotted units");
       if (!r.has(path)) continue;
-      const auto v = r.numbers(path, Range{}, "plotted units");
       if (v.size() != 2 || !(v[0] < v[1])) r.fail(path, "must be [lo, hi] with lo < hi");
       s.fixed_range[f] = {v[0], v[1]};
     }
   }
-  s.bands = static_cast<int>(r.integer("figures.bands", 10, 1, 1000));
+  s.bands = static_cast<int>(r.integer("figures.bands", 10, 1, 1000, "initial row bands in the deformed figure"));
   return spec;
 }
 

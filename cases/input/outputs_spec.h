@@ -15,6 +15,9 @@
 //                "energy_ratios"*     001 Fig. 5 increments dE/dW (one file, not per state)
 //   strains    = [0.02, 0.05]  axial strains (-, [0, 0.5]) at which the fields are written: at the
 //                              first record whose axial strain is >= each (0 = the reference state)
+//   every_strain = 0     axial strain (-, 0 = off, else [1e-4, 0.5]) between states written for
+//                        movies and VTK: at the first record past each multiple k * every_strain
+//                        (k = 0, 1, ...), tagged like strains; no per-state figures for these
 //   peak       = true    also at the record of the largest q (written at the end of the run)
 //   end        = true    also at the last record
 //   neighbours = "contacts" | r (m)  neighbours of the strain fields: the grains in contact at the
@@ -26,6 +29,9 @@
 //   anisotropy = true    series.csv columns a_c, a_n, a_t, stress_ratio_sff (004 Eq. 2 in 2D)
 //   statistics = false   series.csv columns z_mech, sliding_fraction, mobilisation_mean,
 //                        n_rolling, n_sliding, rolling_sliding_ratio (001 Eq. 9, 000 §3)
+//
+// [output] vtk = false   VTK files of every state for ParaView in <out>/vtk/ (outputs_vtk.h);
+//                        needs states ([fields] strains, every_strain, peak or end)
 //
 // [figures] (absent: no figures; they need a build with render/)
 //   names       = [...]  default all whose data the case writes:
@@ -63,6 +69,7 @@ struct OutputsSpec {
   // [fields]
   std::vector<std::string> fields;  // in field_names() order
   std::vector<double> strains;      // -, increasing
+  double every_strain = 0.0;        // -, 0: no schedule
   bool peak = false;
   bool end = false;
   double neighbour_radius = 0.0;    // m; 0: contacts at the reference state
@@ -71,6 +78,8 @@ struct OutputsSpec {
   double energy_increment = 0.003;  // -
   bool anisotropy = true;
   bool statistics = false;
+  // [output]
+  bool vtk = false;
   // [figures]
   std::vector<std::string> figures;  // in figure_names() order
   int width = 1200, height = 1600, supersample = 4;  // px, px, -
@@ -80,7 +89,7 @@ struct OutputsSpec {
 
   bool has_field(const std::string& name) const;
   bool has_figure(const std::string& name) const;
-  bool any_state() const { return !strains.empty() || peak || end; }
+  bool any_state() const { return !strains.empty() || every_strain > 0.0 || peak || end; }
   // Whether states are written at all: a state asked for and a field
   // written per state (every field but energy_ratios).
   bool writes_states() const;

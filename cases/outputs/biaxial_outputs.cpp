@@ -10,12 +10,14 @@
 //            the first (which opens the energy ledger's interval: the
 //            ledger counts nothing in it, and neither do they), so at any
 //            state the map's total equals the ledger's D_slip + D_roll.
-//   record   every record: the extra columns; a requested strain passed
-//            writes the state's fields now; a new largest q keeps the
-//            state (snapshot and accumulator copies) in memory.
+//   record   every record: the extra columns; a requested strain (or a
+//            multiple of fields.every_strain) passed writes the state's
+//            fields now; a new largest q keeps the state (snapshot,
+//            velocities, bonds and accumulator copies) in memory.
 //   finish   the peak and end states are written, energy ratios from
 //            series.csv (committed before finish), figures.json and the
-//            figures, and summary["outputs"].
+//            figures, the VTK files (output.vtk) from the saved fields, and
+//            summary["outputs"].
 #include "cases/outputs/biaxial_outputs.h"
 
 #include "analysis/contact_stats.h"
@@ -27,6 +29,7 @@
 #include "cases/outputs/outputs_bands.h"
 #include "cases/outputs/outputs_fields.h"
 #include "cases/outputs/outputs_figures.h"
+#include "cases/outputs/outputs_vtk.h"
 
 #include <algorithm>
 #include <cmath>
@@ -64,6 +67,7 @@ struct BiaxialOutputs::Impl {
   std::optional<PolarAccumulator> polar;
 
   std::size_t next_strain = 0;
+  std::int64_t next_every = 0;  // the next multiple of fields.every_strain to write
   double best_q = -1e300, last_q = 0.0;
   std::optional<SavedState> peak;
   std::optional<Snapshot> prev;  // statistics: the previous record, grain-grain contacts only
@@ -116,24 +120,28 @@ struct BiaxialOutputs::Impl {
   }
 
   SavedState save(const World& w, double axial, double q) const {
-    SavedState s;
-    s.snap = make_snapshot(w, axial);
-    s.walls = active_walls(w);
-    s.step = w.step_index();
+    SavedState s = saved_state_of(w, axial);
     s.q = q;
     s.map = map;
     s.polar = polar;
     return s;
   }
 
-  void write(const std::string& tag, const SavedState& s) {
+  // frame: a state of the fields.every_strain schedule only (no per-state
+  // figures: a movie's frames, outputs_figures.h).
+  void write(const std::string& tag, const SavedState& s, bool frame = false) {
     nlohmann::json j = write_state(out, tag, context(), s);
     j["axial_strain"] = s.snap.axial_strain;
     j["step"] = s.step;
     j["q"] = s.q;
     state_numbers[tag] = j;
     states.push_back({tag, s.snap.axial_strain, s.step, s.q, s.polar && s.polar->total() > 0.0,
-                      j.contains("bands") ? j["bands"] : nlohmann::json()});
+                      j.contains("bands") ? j["bands"] : nlohmann::json(), frame});
+  }
+  StateInfo* written(const std::string& tag) {
+    for (StateInfo& s : states)
+      if (s.tag == tag) return &s;
+    return nullptr;
   }
 };
 
@@ -180,7 +188,7 @@ void BiaxialOutputs::begin(World& world, const std::vector<Index>& grains, doubl
     for (const BodyPair& p : contact_pairs(m.ref))
       if (m.is_grain[static_cast<std::size_t>(p.i)] && m.is_grain[static_cast<std::size_t>(p.j)]) m.neighbours.push_back(p);
   }
-  write_geometry(m.out, "start", m.context(), m.ref, active_walls(world));
+  write_geometry(m.out, "start", m.context(), saved_state_of(world, 0.0));
 
   if (spec.has_field("dissipation") || spec.has_field("polar_dissipation")) {
     // The grid covers the grains at the start, 25% of the width more on
@@ -265,10 +273,25 @@ std::vector<double> BiaxialOutputs::record(const World& world, double axial_stra
   const bool new_peak = q > m.best_q;  // as the runner finds its peak (strictly larger)
   if (new_peak) m.best_q = q;
   const bool strain = m.next_strain < spec.strains.size() && axial_strain >= spec.strains[m.next_strain];
-  if ((new_peak && spec.peak) || strain) {
+  // fields.every_strain: every multiple k * every_strain passed (k = 0, 1, ...).
+  auto every_due = [&] {
+    return spec.every_strain > 0.0 && axial_strain >= static_cast<double>(m.next_every) * spec.every_strain;
+  };
+  if ((new_peak && spec.peak) || strain || every_due()) {
     SavedState s = m.save(world, axial_strain, q);
-    while (m.next_strain < spec.strains.size() && axial_strain >= spec.strains[m.next_strain])
-      m.write(strain_tag(spec.strains[m.next_strain++]), s);
+    while (m.next_strain < spec.strains.size() && axial_strain >= spec.strains[m.next_strain]) {
+      const std::string tag = strain_tag(spec.strains[m.next_strain++]);
+      if (StateInfo* w = m.written(tag))
+        w->frame = false;  // a requested strain the schedule wrote first: it gets its figures
+      else
+        m.write(tag, s);
+    }
+    // A multiple whose tag a requested strain (or a multiple rounding to the
+    // same 4 decimals) already wrote is not written twice.
+    while (every_due()) {
+      const std::string tag = strain_tag(static_cast<double>(m.next_every++) * spec.every_strain);
+      if (!m.written(tag)) m.write(tag, s, true);
+    }
     if (new_peak && spec.peak) m.peak = std::move(s);
   }
   return v;
@@ -289,6 +312,7 @@ void BiaxialOutputs::finish(const World& world, double axial_strain, nlohmann::j
     o["neighbours"] = spec.neighbour_radius > 0.0 ? nlohmann::json(spec.neighbour_radius) : nlohmann::json("contacts");
     if (m.map || m.polar)
       o["dissipation_interval"] = "every shearing step after the first (the energy ledger's interval) up to each state";
+    o["grain_friction"] = m.friction;  // I_m of the VTK contacts (outputs_vtk.h)
   }
   nlohmann::json grid;
   if (m.map) grid = {{"x0", m.map->origin().x()}, {"y0", m.map->origin().y()}, {"pixel", m.map->pixel()},
@@ -316,6 +340,16 @@ void BiaxialOutputs::finish(const World& world, double axial_strain, nlohmann::j
       }
     }
   }
+  if (spec.vtk) {
+    // From the saved fields only, as `shearband vtk <out>` does from
+    // summary.json's "outputs" (outputs_vtk.h): the same bytes.
+    try {
+      o["vtk"] = write_vtk(m.out, o);
+    } catch (const std::exception& e) {
+      o["vtk_error"] = e.what();
+      std::fprintf(stderr, "warning: VTK files not written: %s\n", e.what());
+    }
+  }
   o["version"] = code_version();
   if (m.localises()) {
     const nlohmann::json& pk = summary.contains("peak") ? summary["peak"] : nlohmann::json::object();
@@ -330,7 +364,10 @@ void BiaxialOutputs::finish(const World& world, double axial_strain, nlohmann::j
 namespace {
 
 nlohmann::json saved_state_json(const SavedState& s) {
-  nlohmann::json j = {{"snap", checkpoint::of(s.snap)}, {"walls", s.walls}, {"step", s.step}, {"q", s.q}};
+  nlohmann::json bonds = nlohmann::json::array();
+  for (const SavedBond& b : s.bonds) bonds.push_back({b.a, b.b, b.fn});
+  nlohmann::json j = {{"snap", checkpoint::of(s.snap)}, {"walls", s.walls}, {"step", s.step}, {"q", s.q},
+                      {"vel", checkpoint::of(s.vel)}, {"omega", s.omega}, {"bonds", bonds}};
   if (s.map) j["map"] = checkpoint::of(*s.map);
   if (s.polar) j["polar"] = checkpoint::of(*s.polar);
   return j;
@@ -341,6 +378,9 @@ SavedState saved_state(const nlohmann::json& j) {
   s.walls = j.at("walls").get<std::vector<std::array<double, 4>>>();
   s.step = j.at("step").get<std::int64_t>();
   s.q = j.at("q").get<double>();
+  s.vel = checkpoint::vec2s(j.at("vel"));
+  s.omega = j.at("omega").get<std::vector<double>>();
+  for (const auto& b : j.at("bonds")) s.bonds.push_back({b.at(0).get<Index>(), b.at(1).get<Index>(), b.at(2).get<double>()});
   if (j.contains("map")) s.map = checkpoint::dissipation_map(j.at("map"));
   if (j.contains("polar")) s.polar = checkpoint::polar(j.at("polar"));
   return s;
@@ -363,6 +403,7 @@ nlohmann::json BiaxialOutputs::checkpoint() const {
   if (m.map) j["map"] = checkpoint::of(*m.map);
   if (m.polar) j["polar"] = checkpoint::of(*m.polar);
   j["next_strain"] = m.next_strain;
+  j["next_every"] = m.next_every;
   j["best_q"] = m.best_q;
   j["last_q"] = m.last_q;
   if (m.peak) j["peak"] = saved_state_json(*m.peak);
@@ -370,7 +411,7 @@ nlohmann::json BiaxialOutputs::checkpoint() const {
   nlohmann::json states = nlohmann::json::array();
   for (const StateInfo& s : m.states)
     states.push_back({{"tag", s.tag}, {"axial_strain", s.axial_strain}, {"step", s.step}, {"q", s.q},
-                      {"dissipated", s.dissipated}, {"bands", s.bands}});
+                      {"dissipated", s.dissipated}, {"bands", s.bands}, {"frame", s.frame}});
   j["states"] = states;
   j["state_numbers"] = m.state_numbers;
   return j;
@@ -395,6 +436,7 @@ void BiaxialOutputs::resume(World& world, const nlohmann::json& j, std::vector<C
   if (j.contains("map")) m.map = checkpoint::dissipation_map(j.at("map"));
   if (j.contains("polar")) m.polar = checkpoint::polar(j.at("polar"));
   m.next_strain = j.at("next_strain").get<std::size_t>();
+  m.next_every = j.at("next_every").get<std::int64_t>();
   m.best_q = j.at("best_q").get<double>();
   m.last_q = j.at("last_q").get<double>();
   m.peak.reset();
@@ -404,7 +446,8 @@ void BiaxialOutputs::resume(World& world, const nlohmann::json& j, std::vector<C
   m.states.clear();
   for (const auto& s : j.at("states"))
     m.states.push_back({s.at("tag").get<std::string>(), s.at("axial_strain").get<double>(), s.at("step").get<std::int64_t>(),
-                        s.at("q").get<double>(), s.at("dissipated").get<bool>(), s.at("bands")});
+                        s.at("q").get<double>(), s.at("dissipated").get<bool>(), s.at("bands"),
+                        s.at("frame").get<bool>()});
   m.state_numbers = j.at("state_numbers");
   if (m.map || m.polar) m.attach(world);
 }

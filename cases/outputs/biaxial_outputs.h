@@ -7,9 +7,13 @@
 //                                   (formats: cases/outputs/outputs_fields.h)
 //   <out>/figures.json              the figures drawn and how (cases/outputs/outputs_figures.h)
 //   <out>/figures/<name>_<tag>.png  and the curves
+//   <out>/vtk/*.vtp, *.vti, states.pvd   with output.vtk: every state for ParaView
+//                                   (cases/outputs/outputs_vtk.h)
 //   summary.json "outputs"          states written (strain, step, q, anisotropy, contact
 //                                   statistics, dissipation totals), energy-ratio table
-// <tag>: "0.0200" (a requested strain, 4 decimals), "peak" (largest q), "end".
+// <tag>: "0.0200" (a requested strain or a multiple of fields.every_strain, 4
+// decimals), "peak" (largest q), "end". The every_strain states get no
+// per-state figures (`shearband movie` draws them, outputs_movie.h).
 //
 // The case asks for them in [fields] and [figures] (keys and units:
 // cases/input/outputs_spec.h); nothing is computed or attached that the case does

@@ -88,8 +88,30 @@ std::vector<std::array<double, 4>> active_walls(const World& world) {
   return out;
 }
 
-void write_geometry(const fs::path& out, const std::string& tag, const FieldContext& c, const Snapshot& s,
-                    std::span<const std::array<double, 4>> walls) {
+SavedState saved_state_of(const World& world, double axial_strain) {
+  SavedState s;
+  s.snap = make_snapshot(world, axial_strain);
+  s.vel = world.bodies().vel;
+  s.omega = world.bodies().omega;
+  const Bonds& b = world.bonds();
+  for (Index k = 0; k < b.size(); ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    s.bonds.push_back({b.a[i], b.b[i], b.fn[i]});
+  }
+  s.walls = active_walls(world);
+  s.step = world.step_index();
+  return s;
+}
+
+std::vector<std::string> write_geometry(const fs::path& out, const std::string& tag, const FieldContext& c,
+                                        const SavedState& st) {
+  const Snapshot& s = st.snap;
+  std::vector<std::string> files;
+  auto put = [&](const std::string& name, const CsvTable& t) {
+    const std::string file = name + "_" + tag + ".csv";
+    write_csv(out / "fields" / file, t);
+    files.push_back("fields/" + file);
+  };
   CsvTable shapes{{"shape", "body", "x", "y", "r", "grain"}, {}};
   shapes.rows.reserve(s.shape_body.size());
   for (std::size_t k = 0; k < s.shape_body.size(); ++k) {
@@ -101,11 +123,25 @@ void write_geometry(const fs::path& out, const std::string& tag, const FieldCont
     shapes.rows.push_back({static_cast<double>(k), static_cast<double>(b), p.x(), p.y(), s.shape_radius[k],
                            c.is_grain[b] ? 1.0 : 0.0});
   }
-  write_csv(out / "fields" / ("shapes_" + tag + ".csv"), shapes);
+  put("shapes", shapes);
   CsvTable w{{"wall", "x0", "y0", "x1", "y1"}, {}};
-  for (std::size_t i = 0; i < walls.size(); ++i)
-    w.rows.push_back({static_cast<double>(i), walls[i][0], walls[i][1], walls[i][2], walls[i][3]});
-  write_csv(out / "fields" / ("walls_" + tag + ".csv"), w);
+  for (std::size_t i = 0; i < st.walls.size(); ++i)
+    w.rows.push_back({static_cast<double>(i), st.walls[i][0], st.walls[i][1], st.walls[i][2], st.walls[i][3]});
+  put("walls", w);
+  CsvTable bodies{{"body", "x", "y", "angle", "vx", "vy", "omega", "grain"}, {}};
+  bodies.rows.reserve(s.pos.size());
+  for (std::size_t b = 0; b < s.pos.size(); ++b)
+    bodies.rows.push_back({static_cast<double>(b), s.pos[b].x(), s.pos[b].y(), s.angle[b], st.vel[b].x(),
+                           st.vel[b].y(), st.omega[b], c.is_grain[b] ? 1.0 : 0.0});
+  put("bodies", bodies);
+  if (!st.bonds.empty()) {
+    CsvTable t{{"bond", "shape_a", "shape_b", "fn"}, {}};
+    for (std::size_t k = 0; k < st.bonds.size(); ++k)
+      t.rows.push_back({static_cast<double>(k), static_cast<double>(st.bonds[k].a), static_cast<double>(st.bonds[k].b),
+                        st.bonds[k].fn});
+    put("bonds", t);
+  }
+  return files;
 }
 
 nlohmann::json write_state(const fs::path& out, const std::string& tag, const FieldContext& c, const SavedState& st) {
@@ -119,9 +155,7 @@ nlohmann::json write_state(const fs::path& out, const std::string& tag, const Fi
     write_csv(dir / file, t);
     files.push_back("fields/" + file);
   };
-  write_geometry(out, tag, c, s, st.walls);
-  files.push_back("fields/shapes_" + tag + ".csv");
-  files.push_back("fields/walls_" + tag + ".csv");
+  for (const std::string& f : write_geometry(out, tag, c, st)) files.push_back(f);
 
   const std::size_t nb = s.pos.size();
   nlohmann::json bands = nlohmann::json::object();  // per field (outputs_bands.h)

@@ -7,6 +7,11 @@
 //   shapes_<tag>.csv   every disc shape (grains, pebbles, membrane discs):
 //                      shape, body, x, y, r (m), grain (1 = a grain, 0 = membrane / boundary)
 //   walls_<tag>.csv    active walls (platens, side walls): wall, x0, y0, x1, y1 (m)
+//   bodies_<tag>.csv   every body (grains, clumps, membrane discs): body, x, y (m, centroid),
+//                      angle (rad, CCW+, accumulated), vx, vy (m/s: the leapfrog's velocity,
+//                      at t - dt/2), omega (rad/s, CCW+), grain (1/0); for the VTK files
+//   bonds_<tag>.csv    only when the world has bonds (membrane segments): bond, shape_a,
+//                      shape_b, fn (N, compression > 0)
 //   <field>_<tag>.csv  per grain (body): id (body index), x, y (m, centroid), r (m: the disc
 //                      radius; a clump: sqrt(sum of pebble r^2)), value, valid (1, or 0 where
 //                      the field is undefined, e.g. a grain without neighbours: value is then 0)
@@ -39,9 +44,18 @@
 
 namespace sb::cases {
 
+// A bond (membrane segment) as saved: the two shapes and its normal force.
+struct SavedBond {
+  Index a = -1, b = -1;  // shapes
+  double fn = 0.0;       // N, compression > 0 (bonds.h)
+};
+
 // A state kept for writing: the snapshot and the accumulators as they were.
 struct SavedState {
   Snapshot snap;                               // contacts: every recorded contact
+  std::vector<Vec2> vel;                       // m/s, per body, world frame (leapfrog: at t - dt/2)
+  std::vector<double> omega;                   // rad/s, CCW+, per body
+  std::vector<SavedBond> bonds;                // the world's bonds
   std::vector<std::array<double, 4>> walls;    // m, active walls x0, y0, x1, y1
   std::int64_t step = 0;
   double q = 0.0;                              // Pa
@@ -74,9 +88,14 @@ double body_radius(const Snapshot& s, Index b);
 // Active wall segments of a world.
 std::vector<std::array<double, 4>> active_walls(const World& world);
 
-// shapes_<tag>.csv and walls_<tag>.csv.
-void write_geometry(const std::filesystem::path& out, const std::string& tag, const FieldContext& c,
-                    const Snapshot& s, std::span<const std::array<double, 4>> walls);
+// A state of the world to save: its snapshot, velocities, bonds and walls
+// (the accumulators are the caller's).
+SavedState saved_state_of(const World& world, double axial_strain);
+
+// shapes_<tag>.csv, walls_<tag>.csv, bodies_<tag>.csv and (with bonds)
+// bonds_<tag>.csv; returns the files written, relative to out.
+std::vector<std::string> write_geometry(const std::filesystem::path& out, const std::string& tag,
+                                        const FieldContext& c, const SavedState& s);
 
 // Every field file the spec asks for at this state (and its geometry);
 // returns the summary numbers of the state (files, anisotropy, contact

@@ -55,6 +55,17 @@ const std::map<std::string, FieldLook>& looks() {
   return m;
 }
 
+}  // namespace
+
+std::string field_label(const std::string& field) {
+  const FieldLook& l = looks().at(field);
+  return l.label + " (" + l.units + ")";
+}
+
+double plotted_sign(const std::string& field) { return field == "rotation" ? -1.0 : 1.0; }
+
+namespace {
+
 std::string title_of(const std::string& what, const StateInfo& s) {
   const double pct = 100.0 * s.axial_strain;
   char buf[64];
@@ -94,6 +105,7 @@ nlohmann::json figure_manifest(const OutputsSpec& spec, const CaseInfo& info, co
     return {{"mode", "percentile"}, {"lo", spec.percentile_lo}, {"hi", spec.percentile_hi}};
   };
   for (const StateInfo& s : states) {
+    if (s.frame) continue;  // many, and drawn as a movie instead
     const std::string t = s.tag;
     const std::string strain = format_double(s.axial_strain);
     const nlohmann::json geometry = {{"shapes", "fields/shapes_" + t + ".csv"}, {"walls", "fields/walls_" + t + ".csv"}};
@@ -151,7 +163,7 @@ nlohmann::json figure_manifest(const OutputsSpec& spec, const CaseInfo& info, co
   // the last of them drawn on it.
   std::vector<const StateInfo*> strip;
   for (const StateInfo& s : states)
-    if (s.tag != "peak" && s.tag != "end") strip.push_back(&s);
+    if (s.tag != "peak" && s.tag != "end" && !s.frame) strip.push_back(&s);
   if (strip.size() >= 2) {
     const nlohmann::json panel = {{"panel_width", std::max(160, spec.width / 2)},
                                   {"panel_height", std::max(240, spec.height / 2)},
@@ -209,6 +221,11 @@ std::vector<std::string> draw_figures(const fs::path&, const nlohmann::json&) {
                            "configure with SHEARBAND_RENDER=ON): figures.json lists the figures to draw");
 }
 
+FigureImage draw_figure(const fs::path&, const nlohmann::json&) {
+  throw std::runtime_error("this build of shearband has no renderer (render/ needs OSMesa, libpng and FreeType; "
+                           "configure with SHEARBAND_RENDER=ON)");
+}
+
 #else
 
 namespace {
@@ -247,7 +264,8 @@ bool clip_segment(sr::Segment& s, const sr::WorldBox& b) {
   return true;
 }
 
-Geometry load_geometry(const fs::path& out, const nlohmann::json& inputs) {
+// view: [x0, y0, x1, y1] (m) to show instead of the state's own bounds (null: those).
+Geometry load_geometry(const fs::path& out, const nlohmann::json& inputs, const nlohmann::json& view = nullptr) {
   Geometry g;
   const CsvTable t = read_csv(out / inputs.at("shapes").get<std::string>());
   const std::size_t cx = t.col("x"), cy = t.col("y"), cr = t.col("r"), cb = t.col("body"), cg = t.col("grain");
@@ -268,6 +286,8 @@ Geometry load_geometry(const fs::path& out, const nlohmann::json& inputs) {
   // specimen widths long) are clipped to this view.
   const double m = 0.02 * std::max(x1 - x0, y1 - y0);
   g.view = {x0 - m, y0 - m, x1 + m, y1 + m};
+  if (!view.is_null())
+    g.view = {view.at(0).get<double>(), view.at(1).get<double>(), view.at(2).get<double>(), view.at(3).get<double>()};
   const CsvTable w = read_csv(out / inputs.at("walls").get<std::string>());
   for (const auto& row : w.rows) {
     sr::Segment s{row[w.col("x0")], row[w.col("y0")], row[w.col("x1")], row[w.col("y1")]};
@@ -321,7 +341,7 @@ std::vector<double> load_values(const fs::path& out, const Geometry& g, const st
   const CsvTable t = read_csv(out / inputs.at("values").get<std::string>());
   std::map<Index, double> by_body;
   const std::size_t ci = t.col("id"), cv = t.col("value"), cok = t.col("valid");
-  const double sign = field == "rotation" ? -1.0 : 1.0;  // CCW+ file -> clockwise-positive plot
+  const double sign = plotted_sign(field);  // CCW+ file -> clockwise-positive plot
   for (const auto& row : t.rows)
     by_body[static_cast<Index>(row[ci])] = row[cok] != 0.0 ? sign * row[cv] : std::numeric_limits<double>::quiet_NaN();
   std::vector<double> value(g.x.size(), 0.0);
@@ -360,7 +380,7 @@ std::vector<sr::BandLine> band_lines(const nlohmann::json& e) {
 const char* kNoNeighbours = "no neighbours";
 
 sr::Plot draw_particle_field(const fs::path& out, const nlohmann::json& e) {
-  const Geometry g = load_geometry(out, e.at("inputs"));
+  const Geometry g = load_geometry(out, e.at("inputs"), e.value("view", nlohmann::json()));
   const std::string field = e.at("field").get<std::string>();
   const FieldLook& look = looks().at(field);
   const std::vector<double> value = load_values(out, g, field, e.at("inputs"));
@@ -572,6 +592,13 @@ sr::Plot draw_energy_ratios(const fs::path& out, const nlohmann::json& e) {
 }
 
 }  // namespace
+
+FigureImage draw_figure(const fs::path& out, const nlohmann::json& entry) {
+  const std::string kind = entry.at("kind").get<std::string>();
+  if (kind != "particle_field") throw std::runtime_error("draw_figure: only particle fields, not '" + kind + "'");
+  const sr::Plot p = draw_particle_field(out, entry);
+  return {p.image.width(), p.image.height(), p.image.bytes()};
+}
 
 std::vector<std::string> draw_figures(const fs::path& out, const nlohmann::json& manifest) {
   std::vector<std::string> written;

@@ -43,6 +43,8 @@ struct StateInfo {
   double q = 0.0;             // Pa
   bool dissipated = false;    // polar accumulator non-zero (a rose can be drawn)
   nlohmann::json bands;       // per field, the bands found (outputs_bands.h); null: none measured
+  bool frame = false;         // written for fields.every_strain only: no per-state figure, not in the
+                              // strips (`shearband movie` draws these, outputs_movie.h)
 };
 
 // The manifest of the figures the spec asks for. grid: the dissipation
@@ -53,5 +55,20 @@ nlohmann::json figure_manifest(const OutputsSpec& spec, const CaseInfo& info, co
 // Draw every figure of the manifest into out/; returns the files written
 // (relative to out). Throws when the build has no renderer.
 std::vector<std::string> draw_figures(const std::filesystem::path& out, const nlohmann::json& manifest);
+
+// One manifest entry drawn, not written (a movie frame, outputs_movie.h).
+// A "particle_field" entry may give "view": [x0, y0, x1, y1] (m), the
+// specimen box shown (default: the state's discs and 2% around them).
+struct FigureImage {
+  int width = 0, height = 0;       // px
+  std::vector<std::uint8_t> rgba;  // R, G, B, A per pixel, rows top to bottom
+};
+FigureImage draw_figure(const std::filesystem::path& out, const nlohmann::json& entry);
+
+// How a particle field is plotted: its colour-bar label with units, and the
+// sign of the plotted value against the file's (-1 for rotation: files CCW+,
+// plots clockwise positive as 003 Fig. 6).
+std::string field_label(const std::string& field);
+double plotted_sign(const std::string& field);
 
 }  // namespace sb::cases

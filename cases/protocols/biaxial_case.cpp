@@ -42,10 +42,10 @@ void read_random(CaseReader& r, BiaxialCase& c) {
   const double h = r.number("specimen.height", Range::positive(), "m, generation box");
   s.lo = Vec2(0.0, 0.0);
   s.hi = Vec2(w, h);
-  s.count = static_cast<int>(r.integer("specimen.count", 0, 1, 10'000'000));
   if (!r.has("specimen.count")) r.fail("specimen.count", "required: the number of grains");
+  s.count = static_cast<int>(r.integer("specimen.count", 1, 10'000'000, "grains"));
+  s.sizes.grading_d = r.numbers("specimen.grading_d", {}, Range::positive(), "m, sieve sizes");
   if (r.has("specimen.grading_d")) {
-    s.sizes.grading_d = r.numbers("specimen.grading_d", Range::positive(), "m, sieve sizes");
     s.sizes.grading_pass = r.numbers("specimen.grading_pass", Range::closed(0.0, 1.0), "fraction finer by mass");
     if (s.sizes.grading_d.size() != s.sizes.grading_pass.size() || s.sizes.grading_d.size() < 2)
       r.fail("specimen.grading_pass", "must have as many entries as specimen.grading_d (at least 2)");
@@ -70,8 +70,8 @@ void read_random(CaseReader& r, BiaxialCase& c) {
 void read_hex(CaseReader& r, BiaxialCase& c) {
   HexSpec& h = c.hex.specimen;
   h.radius = r.number("specimen.radius", 0.005, Range::positive(), "m");
-  h.n_long = static_cast<int>(r.integer("specimen.long_row", 50, 2, 100000));
-  h.rows = static_cast<int>(r.integer("specimen.rows", 100, 2, 100000));
+  h.n_long = static_cast<int>(r.integer("specimen.long_row", 50, 2, 100000, "discs in a long row"));
+  h.rows = static_cast<int>(r.integer("specimen.rows", 100, 2, 100000, "rows"));
   h.density = r.number("specimen.density", 2600.0, Range::positive(), "kg/m^3");
   h.material = kGrain;
   c.density = h.density;
@@ -101,15 +101,15 @@ void read_hex(CaseReader& r, BiaxialCase& c) {
   for (std::size_t i = 0; i < n; ++i) {
     const std::string p = "specimen.imperfection[" + std::to_string(i) + "]";
     Region reg;
+    const auto xy = r.numbers(p + ".polygon", {}, Range{}, "m, [x0, y0, x1, y1, ...]");
     if (r.has(p + ".polygon")) {
-      const auto xy = r.numbers(p + ".polygon", Range{}, "m, [x0, y0, x1, y1, ...]");
       if (xy.size() < 6 || xy.size() % 2) r.fail(p + ".polygon", "needs at least 3 vertices as [x0, y0, x1, y1, ...]");
       reg.shape = Region::Shape::polygon;
       for (std::size_t k = 0; k < xy.size(); k += 2) reg.polygon.emplace_back(xy[k], xy[k + 1]);
     } else {
       reg.shape = Region::Shape::circle;
-      reg.circle.centre = r.vec2(p + ".centre", Vec2(0.0, 0.0), "m");
       if (!r.has(p + ".centre")) r.fail(p, "an imperfection needs a centre and a radius, or a polygon");
+      reg.circle.centre = r.vec2(p + ".centre", "m");
       reg.circle.radius = r.number(p + ".radius", Range::positive(), "m");
     }
     c.hex.regions.push_back(reg);
@@ -131,15 +131,15 @@ BiaxialCase load_biaxial(CaseReader& r, CaseInfo info) {
   else
     read_hex(r, c);
 
-  c.prep.expansion_steps = static_cast<int>(r.integer("preparation.expansion_steps", 2000, 0, 100'000'000));
+  c.prep.expansion_steps = static_cast<int>(r.integer("preparation.expansion_steps", 2000, 0, 100'000'000, "steps"));
   c.prep.friction = r.number("preparation.friction", -1.0, Range::at_least(-1.0), "grain friction; -1 = shearing value");
   c.prep.free_rolling = r.choice("preparation.rolling", "case", {"case", "free"}) == "free";
   c.prep.local_damping =
       r.number("preparation.local_damping", -1.0, {-1.0, 1.0, false, true}, "PFC alpha while preparing; -1 = world's");
   c.prep.tolerance = r.number("preparation.tolerance", 0.01, {0.0, 1.0, true, true}, "relative stress error");
   c.prep.unbalanced = r.number("preparation.unbalanced", 0.01, {0.0, 1.0, true, true}, "unbalanced-force ratio");
-  c.prep.max_steps = r.integer("preparation.max_steps", 2'000'000, 1, INT64_MAX);
-  c.prep.check_every = r.integer("preparation.check_every", 200, 1, 1'000'000);
+  c.prep.max_steps = r.integer("preparation.max_steps", 2'000'000, 1, INT64_MAX, "steps per stage");
+  c.prep.check_every = r.integer("preparation.check_every", 200, 1, 1'000'000, "steps between convergence checks");
 
   const std::string lateral = r.choice("boundary.lateral", "membrane", {"membrane", "walls", "grain_pressure"});
   c.lateral = lateral == "walls" ? Lateral::kWalls : lateral == "grain_pressure" ? Lateral::kGrainPressure
@@ -160,7 +160,8 @@ BiaxialCase load_biaxial(CaseReader& r, CaseInfo info) {
   c.shear.mode = mode == "constant_volume" ? ShearMode::kConstantVolume : ShearMode::kDrained;
   c.shear.final_strain = r.number("shear.axial_strain", 0.1, {0.0, 0.5, true, false}, "final axial strain");
   c.shear.strain_rate = r.number("shear.strain_rate", 0.0, Range::non_negative(), "1/s, 0 = from inertial_number");
-  c.shear.inertial_number = r.number("shear.inertial_number", 0.0, Range::non_negative(), "002 Eq. 2");
+  c.shear.inertial_number =
+      r.number("shear.inertial_number", 0.0, Range::non_negative(), "-, 0 = from strain_rate (002 Eq. 2)");
   if ((c.shear.strain_rate > 0.0) == (c.shear.inertial_number > 0.0))
     r.fail(r.has("shear.strain_rate") ? "shear.strain_rate" : "shear.inertial_number",
            "give exactly one of shear.strain_rate (1/s) and shear.inertial_number");

@@ -28,7 +28,7 @@ CompressionCase load_compression(CaseReader& r, CaseInfo info) {
   const double h = r.number("sample.height", Range::positive(), "m");
   c.sample.lo = Vec2(0.0, 0.0);
   c.sample.hi = Vec2(w, h);
-  c.sample.count = static_cast<int>(r.integer("sample.count", 0, 1, 10'000'000));
+  c.sample.count = static_cast<int>(r.integer("sample.count", 1, 10'000'000, "discs"));
   c.sample.sizes.d_min = r.number("sample.diameter_min", Range::positive(), "m");
   c.sample.sizes.d_max = r.number("sample.diameter_max", Range::positive(), "m");
   if (c.sample.sizes.d_max < c.sample.sizes.d_min) r.fail("sample.diameter_max", "must be >= sample.diameter_min");
