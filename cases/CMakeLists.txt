@@ -69,9 +69,6 @@ endif()
 # no reconfigure. A worktree or a source without .git is stamped once.
 # git is looked for by the script, not here: it is no dependency of the
 # build (tests/check_packages.sh would rightly ask deps.sh for it).
-# A build folder configured while this file still ran find_package(Git)
-# (issue 17's first draft) holds GIT_EXECUTABLE in its cache: dropped here.
-unset(GIT_EXECUTABLE CACHE)
 set(SHEARBAND_GIT_FILES "")
 foreach(f HEAD logs/HEAD)
   if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/.git AND EXISTS ${PROJECT_SOURCE_DIR}/.git/${f})
