@@ -370,6 +370,7 @@ class World {
   template <class F>
   void particle_pass(F&& chunk_of, const StepContext& ctx);
   int threads_for(std::size_t items) const;
+  static std::size_t thread_index();  // in a parallel region: this thread's number (0 outside)
   // Thread t's bodies [first, second) of n, in a loop split `t_count` ways:
   // the contact pass's own ranges (body_split_) when it split as many ways,
   // so that each thread's bodies stay in its core's cache from phase to

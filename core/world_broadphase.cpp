@@ -7,9 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace sb {
 
@@ -214,11 +211,7 @@ void World::update_broadphase() {
     thread_moved_.resize(t_count);
 #pragma omp parallel num_threads(nt)
     {
-#ifdef _OPENMP
-      const auto t = static_cast<std::size_t>(omp_get_thread_num());
-#else
-      const std::size_t t = 0;
-#endif
+      const std::size_t t = thread_index();
       std::vector<std::size_t>& mine = thread_moved_[t];
       mine.clear();
       // A plain disc's shape is its body: the thread's bodies (body_range).

@@ -38,6 +38,14 @@ int World::threads_for(std::size_t items) const {
 #endif
 }
 
+std::size_t World::thread_index() {
+#ifdef _OPENMP
+  return static_cast<std::size_t>(omp_get_thread_num());
+#else
+  return 0;
+#endif
+}
+
 std::pair<std::size_t, std::size_t> World::body_range(std::size_t t, std::size_t t_count) const {
   const std::size_t n = bodies_.pos.size();
   if (body_split_.size() == t_count + 1 && static_cast<std::size_t>(body_split_.back()) == n)
@@ -114,11 +122,7 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
   body_split_[t_count] = static_cast<Index>(nb);
 #pragma omp parallel num_threads(nt)
   {
-#ifdef _OPENMP
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-#else
-    const std::size_t t = 0;
-#endif
+    const std::size_t t = thread_index();
     ContactChunk& c = chunks_[t];
     std::fill(bodies_.force.begin() + c.own_lo, bodies_.force.begin() + c.own_hi, Vec2(0.0, 0.0));
     std::fill(bodies_.moment.begin() + c.own_lo, bodies_.moment.begin() + c.own_hi, 0.0);
