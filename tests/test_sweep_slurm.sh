@@ -95,10 +95,18 @@ slurmctld -D >/dev/null 2>&1 &
 ctld_pid=$!
 slurmd -D -N localhost >/dev/null 2>&1 &
 slurmd_pid=$!
-n=0
+# Up to 60 s of wall time (an sinfo can itself take seconds while the
+# controller starts). A slurmd that exits at once cannot run on this
+# machine (e.g. no cgroup file system at /sys/fs/cgroup, as in a bare
+# chroot): skipped, with its reason.
+start=$(date +%s)
 until [ "$(sinfo -h -o %t 2>/dev/null)" = idle ]; do
-  n=$((n + 1))
-  [ $n -lt 600 ] || { echo "the test Slurm's node did not become idle in 60 s"; sinfo 2>&1 || true; exit 1; }
+  if ! kill -0 "$slurmd_pid" 2>/dev/null; then
+    echo "skipped: slurmd could not start here:"
+    grep -i error "$dir/slurmd.log" | tail -n 3
+    exit 77
+  fi
+  [ $(($(date +%s) - start)) -lt 60 ] || { echo "the test Slurm's node did not become idle in 60 s"; sinfo 2>&1 || true; exit 1; }
   sleep 0.1
 done
 
