@@ -3,8 +3,10 @@
 # Sourced by cases/quick.sh and tests/run.sh (the README's two commands).
 # SHEARBAND_PACKAGES build and run shearband (and its unit tests and
 # benchmarks); SHEARBAND_TEST_PACKAGES are the test suite's tools, installed
-# only when SHEARBAND_WITH_TEST_PACKAGES=1 (tests/run.sh sets it): clang and
-# libfuzzer-14-dev build the fuzz targets (tests/fuzz.sh), python3-vtk9
+# only when SHEARBAND_WITH_TEST_PACKAGES=1 (tests/run.sh sets it): clang,
+# libfuzzer-14-dev and libclang-rt-14-dev (clang's sanitizer runtimes, not
+# pulled in by clang on a fresh machine) build the fuzz targets
+# (tests/fuzz.sh), python3-vtk9
 # reads the VTK files back (tests/test_vtk.py), ffmpeg makes and probes the
 # movies (shearband movie, tests/test_movie.sh), slurmctld, slurmd,
 # slurm-client and munge are the single-node Slurm that
@@ -15,7 +17,7 @@ set -eu
 SHEARBAND_PACKAGES="g++ cmake make pkg-config libeigen3-dev libbox2d-dev libtomlplusplus-dev libcli11-dev \
 nlohmann-json3-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core libgtest-dev libgmock-dev \
 libbenchmark-dev"
-SHEARBAND_TEST_PACKAGES="clang libfuzzer-14-dev python3-vtk9 ffmpeg slurmctld slurmd slurm-client munge"
+SHEARBAND_TEST_PACKAGES="clang libfuzzer-14-dev libclang-rt-14-dev python3-vtk9 ffmpeg slurmctld slurmd slurm-client munge"
 if [ "${SHEARBAND_DEPS_LIST_ONLY:-0}" != 1 ]; then
   missing=""
   wanted=$SHEARBAND_PACKAGES
