@@ -372,9 +372,9 @@ class World {
   int threads_for(std::size_t items) const;
   static std::size_t thread_index();  // in a parallel region: this thread's number (0 outside)
   // Thread t's bodies [first, second) of n, in a loop split `t_count` ways:
-  // the contact pass's own ranges (body_split_) when it split as many ways,
-  // so that each thread's bodies stay in its core's cache from phase to
-  // phase; else n t / t_count.
+  // the last threaded contact pass's own ranges (chunks_) when it split as
+  // many ways, so that each thread's bodies stay in its core's cache from
+  // phase to phase; else n t / t_count.
   std::pair<std::size_t, std::size_t> body_range(std::size_t t, std::size_t t_count) const;
   template <class Law, bool kWork, bool kRecord>
   void wall_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist, const StepContext& ctx);
@@ -438,7 +438,6 @@ class World {
   // Per-thread buffers of the threaded loops (empty with one thread).
   std::vector<std::vector<SpilledLoad>> thread_spill_;
   std::vector<std::vector<std::size_t>> thread_moved_;  // update_broadphase: shapes that left their fat boxes
-  std::vector<Index> body_split_;  // the last threaded contact pass's body ranges: thread t owns [split[t], split[t+1])
   std::vector<std::vector<ContactRecord>> thread_records_;
   std::vector<std::vector<DashpotRow>> thread_rows_;
   // The implicit moment dashpots of the step (implicit_dashpots) and the

@@ -48,8 +48,8 @@ std::size_t World::thread_index() {
 
 std::pair<std::size_t, std::size_t> World::body_range(std::size_t t, std::size_t t_count) const {
   const std::size_t n = bodies_.pos.size();
-  if (body_split_.size() == t_count + 1 && static_cast<std::size_t>(body_split_.back()) == n)
-    return {static_cast<std::size_t>(body_split_[t]), static_cast<std::size_t>(body_split_[t + 1])};
+  if (chunks_.size() == t_count && static_cast<std::size_t>(chunks_.back().own_hi) == n)
+    return {static_cast<std::size_t>(chunks_[t].own_lo), static_cast<std::size_t>(chunks_[t].own_hi)};
   return {n * t / t_count, n * (t + 1) / t_count};
 }
 
@@ -87,8 +87,6 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
     c.k1 = np;
     c.force = bodies_.force.data();
     c.moment = bodies_.moment.data();
-    c.own_lo = 0;
-    c.own_hi = static_cast<Index>(nb);
     c.records = record ? &records_ : nullptr;
     c.dissipation = ctx.dissipation ? &dissipation_ : nullptr;
     c.rows = ctx.implicit ? &rows_ : nullptr;
@@ -117,9 +115,6 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
     }
     c.own_hi = lo;
   }
-  body_split_.resize(t_count + 1);
-  for (std::size_t t = 0; t < t_count; ++t) body_split_[t] = chunks_[t].own_lo;
-  body_split_[t_count] = static_cast<Index>(nb);
 #pragma omp parallel num_threads(nt)
   {
     const std::size_t t = thread_index();
