@@ -1,7 +1,8 @@
 // A set of unordered index pairs (open addressing, linear probing), used
 // to de-duplicate broadphase pairs (the Box2D way: "de-duplicate pairs with a key
-// set"). Keys are (min, max) packed in 64 bits. Only insertion and a full
-// rebuild are needed: pairs are removed in bulk (World::compact_pairs).
+// set"). Keys are (min, max) packed in 64 bits. World::compact_pairs
+// erases the keys of the pairs it drops (erase: backward-shift deletion,
+// so no tombstones slow the probes later).
 #pragma once
 
 #include "core/types.h"
@@ -38,6 +39,31 @@ class PairSet {
       if (slots_[i] == key) return true;
       if (slots_[i] == kEmpty) return false;
     }
+  }
+  // Remove a key; returns false if it was absent. The keys after it in
+  // its probe run are moved back over the hole (Knuth, TAOCP vol. 3,
+  // 6.4, Algorithm R): every key stays reachable from its home slot
+  // without passing an empty one.
+  bool erase(std::uint64_t key) {
+    if (slots_.empty()) return false;
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t hole = hash(key) & mask;
+    for (;; hole = (hole + 1) & mask) {
+      if (slots_[hole] == key) break;
+      if (slots_[hole] == kEmpty) return false;
+    }
+    for (std::size_t j = (hole + 1) & mask; slots_[j] != kEmpty; j = (j + 1) & mask) {
+      // The key at j may fill the hole when the hole lies on its probe
+      // path, from its home slot to j (cyclically).
+      const std::size_t home = hash(slots_[j]) & mask;
+      if (((j - home) & mask) >= ((j - hole) & mask)) {
+        slots_[hole] = slots_[j];
+        hole = j;
+      }
+    }
+    slots_[hole] = kEmpty;
+    --size_;
+    return true;
   }
   std::size_t size() const { return size_; }
 

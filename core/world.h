@@ -10,7 +10,9 @@
 //                      pebble positions from their bodies
 //   update_broadphase  re-insert proxies whose tight box left its fat box;
 //                      query them; new candidate pairs join the pair lists;
-//                      compact the lists when many were added
+//                      compact the lists when many were added (drop
+//                      the pairs that can no longer touch, merge the new
+//                      ones into memory order)
 //   contact_forces     one pass over the pairs: geometry, law, scatter
 //   bond_forces        only with bonds: bond law, broken bonds removed
 //   apply_loads        gravity and the load hook (membrane pressure, ...)
@@ -39,10 +41,10 @@
 //     key set, the moved-proxy and query lists, the recorded contacts, the
 //     dissipation list (amortised, like any vector: only when a step needs
 //     more than any step before it);
-//   - compact_pairs (world_broadphase.cpp): new pair and history lists and
-//     an index, when more pairs were added since the last compaction than
-//     1/kCompactFraction of the list, or exclusions changed between steps
-//     (exclude_pair, add_bond);
+//   - compact_pairs (world_broadphase.cpp): the pairs added since the last
+//     compaction, sorted and merged into the lists in place, when more were
+//     added than 1/kCompactFraction of the list, or exclusions changed
+//     between steps (exclude_pair, add_bond);
 //   - the first step after bodies, shapes or walls were added, after a
 //     change of thread count or track_work(true): the arrays sized per body,
 //     wall or thread grow;
@@ -416,6 +418,7 @@ class World {
   std::vector<Index> moved_;        // handles re-inserted this step
   std::vector<Index> query_buf_;
   std::vector<Pair> pp_, pw_;
+  std::size_t pp_sorted_ = 0, pw_sorted_ = 0;  // the lists' fronts in memory order (compact_pairs)
   PairSet pair_set_;                // keys of all pairs (handles)
   PairSet excluded_;                // shape pairs never to become contacts: bonded, or excluded by hand
   std::vector<std::uint64_t> manual_excluded_;

@@ -12,27 +12,24 @@ namespace sb {
 
 namespace {
 
-// Compaction (compact_pairs) sorts the pair list and rebuilds its key set,
-// O(P log P) for P pairs; pairs that can no longer touch stay listed (and
-// tested every step) until it runs. It runs when the pairs added since the
-// last one exceed P / kCompactFraction + kCompactMinAdded: its cost is then
-// spread over at least P/8 additions, the list holds at most about 1/8
-// stale pairs in steady flow, and a small scene (P of a few hundred) is not
-// compacted every few steps for a handful of new pairs. Round numbers, not
-// a measured optimum.
-constexpr std::size_t kCompactFraction = 8;
+// Compaction (compact_pairs) drops the pairs that can no longer touch and
+// merges the pairs added since the last one into the list's memory order;
+// until it runs, those pairs are visited out of order (a cache miss each
+// once the bodies outgrow the cache) and the stale ones are still tested.
+// It runs when the pairs added since the last one exceed P /
+// kCompactFraction + kCompactMinAdded for P listed pairs. Its cost is one
+// pass over the list (O(P), compact_pairs), spread over P/128 additions;
+// the minimum keeps a small scene (P of a few hundred) from compacting
+// every few steps for a handful of new pairs. Measured on the benchmark at
+// 10^5 discs: at P/8 (when each compaction sorted the whole list) the
+// unsorted additions cost the contact pass 10-15%.
+constexpr std::size_t kCompactFraction = 128;
 constexpr std::size_t kCompactMinAdded = 64;
-// Head room of the compacted lists (a quarter, plus a few) so that the
-// pairs added before the next compaction rarely reallocate them.
-constexpr std::size_t kListHeadroomFraction = 4;
-constexpr std::size_t kListHeadroomMin = 16;
-// The pair key set is sized for twice the listed pairs (PairSet keeps its
-// load <= 1/2 and doubles past it), plus room for the next additions: 64
-// after a compaction; four per proxy when the tree is built, above the two
-// to three candidate pairs per disc of a dense 2D packing (five or six
-// neighbours, each pair shared by two discs), so the first queries do not
-// grow the set.
-constexpr std::size_t kKeySetSpare = 64;
+// The pair key set is sized, when the tree is built, for four keys per
+// proxy, above the two to three candidate pairs per disc of a dense 2D
+// packing (five or six neighbours, each pair shared by two discs), so the
+// first queries do not grow it (PairSet keeps its load <= 1/2 and doubles
+// past it).
 constexpr std::size_t kKeysPerProxyAtBuild = 4;
 // The skin when the world has no shapes (nothing to take a radius from):
 // any positive length serves, no shape is ever tested against it.
@@ -130,6 +127,10 @@ void World::restore_broadphase(double skin, const Vec2& origin, const std::vecto
     if (!in_tree[h]) bp_->remove(static_cast<Index>(h));
   }
   rebuild_pair_keys(kKeysPerProxyAtBuild * lo.size());
+  // The restored lists' order is the saved world's; the next compaction
+  // sorts them whole, as it would have merged them (one sorted order).
+  pp_sorted_ = 0;
+  pw_sorted_ = 0;
 }
 
 void World::rebuild_pair_keys(std::size_t spare) {
@@ -253,46 +254,73 @@ void World::update_broadphase() {
 }
 
 // Drop pairs whose fat boxes no longer overlap (they cannot touch: a fat box
-// contains its shape), sort the rest for memory order, rebuild the key set.
-// Runs when many pairs were added since the last time (kCompactFraction),
-// not every step; it allocates the new lists.
+// contains its shape), bring the rest into memory order, erase the dropped
+// pairs' keys. The list's front, up to *_sorted_, is in order from the last
+// compaction and stays so when filtered; only the pairs added since are
+// sorted, then merged in from the back: O(P + A log A) for P listed and A
+// added pairs, in place but for the added ones. (It sorted the whole list
+// and rebuilt the key set, O(P log P) with P random writes: at 10^5 discs
+// too dear to run often, and between runs the added pairs, out of memory
+// order, cost the contact pass a cache miss each.) The order is the one a
+// full sort gives: the pairs are distinct, so there is one sorted order.
 void World::compact_pairs() {
   ++profile_.compactions;
-  auto excluded = [this](const Pair& p, bool particle_pair) {
-    return particle_pair && excluded_.size() > 0 && excluded_.contains(pair_key(p.a, p.b));
-  };
   std::visit(
-      [this, &excluded](auto& h) {
-        auto keep = [this, &excluded](auto& pairs, auto& hist, auto proxy_a, auto proxy_b, bool sort) {
-          std::vector<std::size_t> order;
-          order.reserve(pairs.size());
-          for (std::size_t k = 0; k < pairs.size(); ++k)
-            if (bp_->fat_overlap(proxy_a(pairs[k]), proxy_b(pairs[k])) && !excluded(pairs[k], &pairs == &pp_))
-              order.push_back(k);
-          if (sort)
-            std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-              return pairs[x].a != pairs[y].a ? pairs[x].a < pairs[y].a : pairs[x].b < pairs[y].b;
-            });
-          std::decay_t<decltype(pairs)> p2;
-          std::decay_t<decltype(hist)> h2;
-          p2.reserve(order.size() + order.size() / kListHeadroomFraction + kListHeadroomMin);
-          h2.reserve(order.size() + order.size() / kListHeadroomFraction + kListHeadroomMin);
-          for (std::size_t k : order) {
-            p2.push_back(pairs[k]);
-            h2.push_back(hist[k]);
+      [this](auto& h) {
+        auto keep = [this](auto& pairs, auto& hist, std::size_t& sorted, bool particle_pairs, auto proxy_a) {
+          auto drop = [&](const Pair& p) {
+            const Index ha = proxy_a(p), hb = shape_proxy_[static_cast<std::size_t>(p.b)];
+            if (bp_->fat_overlap(ha, hb) && !(particle_pairs && excluded_.size() > 0 && excluded_.contains(pair_key(p.a, p.b))))
+              return false;
+            pair_set_.erase(pair_key(ha, hb));
+            return true;
+          };
+          auto less = [](const Pair& x, const Pair& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; };
+          const std::size_t n = pairs.size();
+          sorted = std::min(sorted, n);
+          std::size_t w = 0;  // the sorted front, filtered in place
+          for (std::size_t k = 0; k < sorted; ++k) {
+            if (drop(pairs[k])) continue;
+            pairs[w] = pairs[k];
+            hist[w] = hist[k];
+            ++w;
           }
-          pairs.swap(p2);
-          hist.swap(h2);
+          std::vector<std::size_t> added;  // the pairs kept of those added since, in order
+          for (std::size_t k = sorted; k < n; ++k)
+            if (!drop(pairs[k])) added.push_back(k);
+          std::sort(added.begin(), added.end(), [&](std::size_t x, std::size_t y) { return less(pairs[x], pairs[y]); });
+          std::decay_t<decltype(pairs)> ap;
+          std::decay_t<decltype(hist)> ah;
+          ap.reserve(added.size());
+          ah.reserve(added.size());
+          for (std::size_t k : added) {
+            ap.push_back(pairs[k]);
+            ah.push_back(hist[k]);
+          }
+          // Merge from the back: slot `out` is never left of the front's
+          // next unread entry i, so nothing unread is written over.
+          const std::size_t m = w + ap.size();
+          std::size_t i = w, j = ap.size(), out = m;
+          while (j > 0) {
+            --out;
+            if (i > 0 && less(ap[j - 1], pairs[i - 1])) {
+              --i;
+              pairs[out] = pairs[i];
+              hist[out] = hist[i];
+            } else {
+              --j;
+              pairs[out] = ap[j];
+              hist[out] = ah[j];
+            }
+          }
+          pairs.resize(m);
+          hist.resize(m);
+          sorted = m;
         };
-        keep(
-            pp_, h.pp, [this](const Pair& p) { return shape_proxy_[static_cast<std::size_t>(p.a)]; },
-            [this](const Pair& p) { return shape_proxy_[static_cast<std::size_t>(p.b)]; }, true);
-        keep(
-            pw_, h.pw, [this](const Pair& p) { return wall_proxy_[static_cast<std::size_t>(p.a)]; },
-            [this](const Pair& p) { return shape_proxy_[static_cast<std::size_t>(p.b)]; }, true);
+        keep(pp_, h.pp, pp_sorted_, true, [this](const Pair& p) { return shape_proxy_[static_cast<std::size_t>(p.a)]; });
+        keep(pw_, h.pw, pw_sorted_, false, [this](const Pair& p) { return wall_proxy_[static_cast<std::size_t>(p.a)]; });
       },
       hist_);
-  rebuild_pair_keys(kKeySetSpare);
   added_since_compact_ = 0;
   need_compact_ = false;
 }

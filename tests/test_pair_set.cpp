@@ -10,6 +10,8 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <tuple>
+#include <vector>
 #include <utility>
 
 using namespace sb;
@@ -72,4 +74,45 @@ TEST(PairSet, MatchesStdSetOverRandomKeys) {
       EXPECT_LT(duplicates, 10);
     }
   }
+}
+
+// Insertions and erasures mixed at random, against std::set: every key
+// still listed stays reachable after the moves that close a hole, and an
+// erased one is gone. Few indices give long probe runs (many keys share a
+// run, which wraps past the table's end in the small tables).
+TEST(PairSet, EraseMatchesStdSet) {
+  std::mt19937_64 rng(23);
+  for (const int indices : {12, 200, 1 << 30}) {
+    std::uniform_int_distribution<Index> pick(0, indices - 1);
+    std::bernoulli_distribution do_erase(0.45);
+    PairSet s;
+    s.reset(2);
+    std::set<std::pair<Index, Index>> ref;
+    std::vector<std::pair<Index, Index>> listed;  // keys inserted, to erase some that are present
+    std::size_t erased = 0;
+    for (int i = 0; i < 200000; ++i) {
+      Index a = pick(rng), b = pick(rng);
+      if (do_erase(rng)) {
+        if (!listed.empty() && i % 2 == 0) std::tie(a, b) = listed[rng() % listed.size()];
+        const bool present = ref.erase({std::min(a, b), std::max(a, b)}) == 1;
+        ASSERT_EQ(s.erase(pair_key(b, a)), present) << a << ", " << b;
+        erased += present ? 1 : 0;
+      } else {
+        ASSERT_EQ(s.insert(pair_key(a, b)), ref.insert({std::min(a, b), std::max(a, b)}).second) << a << ", " << b;
+        listed.emplace_back(a, b);
+      }
+      ASSERT_EQ(s.size(), ref.size());
+      if (i % 1000 == 0) {
+        for (const auto& [x, y] : ref) ASSERT_TRUE(s.contains(pair_key(x, y))) << x << ", " << y;
+      }
+    }
+    for (const auto& [x, y] : ref) ASSERT_TRUE(s.contains(pair_key(x, y)));
+    EXPECT_GT(erased, 1000u);
+    // Erasing every key leaves a set that holds nothing.
+    for (const auto& [x, y] : ref) ASSERT_TRUE(s.erase(pair_key(x, y)));
+    EXPECT_EQ(s.size(), 0u);
+    for (const auto& [x, y] : ref) ASSERT_FALSE(s.contains(pair_key(x, y)));
+  }
+  PairSet never_sized;
+  EXPECT_FALSE(never_sized.erase(pair_key(1, 2)));
 }

@@ -27,7 +27,7 @@ using namespace sb::cases;
 
 namespace {
 
-constexpr const char* kQuickStateHash = "676dda9560d1297f";
+constexpr const char* kQuickStateHash = "2af55f041e9ae9ff";
 
 }  // namespace
 
