@@ -425,6 +425,11 @@ class World {
   // Requests made between steps, served at the start of the next one.
   bool need_compact_ = false;       // exclusions changed: compact at the next update_broadphase
   bool shapes_dirty_ = false;       // shape offsets changed since the last update_shapes
+  // Pairs added since the last compaction: (pp_.size() - pp_sorted_) +
+  // (pw_.size() - pw_sorted_), but for a restored world, whose sorted fronts
+  // start at 0 while this count comes from the checkpoint (it sets when
+  // the next compaction runs, so a resumed run compacts when the saved one
+  // would have).
   std::size_t added_since_compact_ = 0;
 
   // Contacts recorded at the last recording step.

@@ -149,4 +149,9 @@ nlohmann::json read_json(const fs::path& path) {
   }
 }
 
+PixelGrid pixel_grid(const nlohmann::json& j) {
+  return {j.at("nx").get<int>(), j.at("ny").get<int>(), j.at("x0").get<double>(), j.at("y0").get<double>(),
+          j.at("pixel").get<double>()};
+}
+
 }  // namespace sb::cases

@@ -54,6 +54,16 @@ void write_json(const std::filesystem::path& path, const nlohmann::json& j);
 // not valid JSON.
 nlohmann::json read_json(const std::filesystem::path& path);
 
+// A pixel grid as the outputs' JSON records it ({x0, y0, pixel, nx, ny}:
+// summary.json's outputs.dissipation_grid, a dissipation figure's grid):
+// square pixels from the lower-left corner (x0, y0).
+struct PixelGrid {
+  int nx = 0, ny = 0;           // pixels
+  double x0 = 0.0, y0 = 0.0;    // m, lower-left corner
+  double pixel = 0.0;           // m, side
+};
+PixelGrid pixel_grid(const nlohmann::json& j);
+
 // Shortest text that reads back to the same double (%.17g); used for every
 // number written, so outputs are bit-identical between identical runs and
 // fields keep full precision.

@@ -437,15 +437,15 @@ sr::StripPlot draw_particle_strip(const fs::path& out, const nlohmann::json& e) 
 sr::Plot draw_pixel_map(const fs::path& out, const nlohmann::json& e) {
   const Geometry g = load_geometry(out, e.at("inputs"));
   const CsvTable t = read_csv(out / e.at("inputs").at("values").get<std::string>());
-  const auto& grid = e.at("grid");
   const auto values = t.column("value");
   const FieldLook& look = looks().at("dissipation");
+  const PixelGrid pg = pixel_grid(e.at("grid"));
   sr::PixelMapPlot p;
-  p.nx = grid.at("nx").get<int>();
-  p.ny = grid.at("ny").get<int>();
-  p.x0 = grid.at("x0").get<double>();
-  p.y0 = grid.at("y0").get<double>();
-  p.dx = p.dy = grid.at("pixel").get<double>();
+  p.nx = pg.nx;
+  p.ny = pg.ny;
+  p.x0 = pg.x0;
+  p.y0 = pg.y0;
+  p.dx = p.dy = pg.pixel;
   p.value = values;
   const sr::WorldBox box{p.x0, p.y0, p.x0 + p.nx * p.dx, p.y0 + p.ny * p.dy};
   std::vector<sr::Segment> walls;

@@ -226,12 +226,13 @@ vtk::PolyData boundary_data(const fs::path& out, const StateRef& s, const CsvTab
 }
 
 vtk::ImageData dissipation_data(const CsvTable& t, const nlohmann::json& grid) {
+  const PixelGrid pg = pixel_grid(grid);
   vtk::ImageData g;
-  g.nx = grid.at("nx").get<int>();
-  g.ny = grid.at("ny").get<int>();
-  g.x0 = grid.at("x0").get<double>();
-  g.y0 = grid.at("y0").get<double>();
-  g.dx = g.dy = grid.at("pixel").get<double>();
+  g.nx = pg.nx;
+  g.ny = pg.ny;
+  g.x0 = pg.x0;
+  g.y0 = pg.y0;
+  g.dx = g.dy = pg.pixel;
   // The file is row-major from the bottom row, x fastest: VTK's cell order.
   g.cell_data.push_back(vtk::float64("dissipation", t.column("value")));
   return g;
