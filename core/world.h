@@ -336,7 +336,7 @@ class World {
   StepContext begin_step();
   void contact_forces(const StepContext& ctx);
   // A force and moment on a body outside the thread's own range, added
-  // after the threaded pass (World::particle_pass).
+  // by its owner after the threaded pass (World::contact_pass).
   struct SpilledLoad {
     Index body;
     double moment;  // N m
@@ -345,6 +345,9 @@ class World {
   // A contiguous range of the particle pairs and where its results go: the
   // bodies' arrays, directly for the bodies [own_lo, own_hi) and, when
   // `spill` is set (a threaded pass), through `spill` for the others.
+  // The wall pairs of the same pass: all of them, or (threaded) those of
+  // the bodies [own_lo, own_hi), their loads on the walls summed into
+  // wall_force and wall_stiffness.
   struct ContactChunk {
     std::size_t k0 = 0, k1 = 0;
     Vec2* force = nullptr;
@@ -356,10 +359,15 @@ class World {
     std::vector<DashpotRow>* rows = nullptr;              // when StepContext::implicit
     std::vector<ContactDissipation>* dissipation = nullptr;  // when observed
     bool want_elastic = false;  // StepContext::elastic_now
-    ContactWork work;
-    Index bad_a = -1, bad_b = -1;  // the first contact overlapping too much
+    Vec2* wall_force = nullptr;        // N, per wall
+    double* wall_stiffness = nullptr;  // N/m, per wall: the sum of its contacts' k_n
+    ContactWork work, wall_work;
+    bool bad = false;              // a contact overlapped too much; the first one:
+    Index bad_a = -1, bad_b = -1;  // its shapes (a < 0: wall -a - 1)
     double bad_overlap = 0.0, bad_radius = 0.0;
     void fail(Index a, Index b, double ov, double r) {
+      if (bad) return;
+      bad = true;
       bad_a = a;
       bad_b = b;
       bad_overlap = ov;
@@ -369,8 +377,8 @@ class World {
   template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows, bool kSplit>
   void particle_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist,
                          ContactChunk& chunk) const;
-  template <class F>
-  void particle_pass(F&& chunk_of, const StepContext& ctx);
+  template <class F, class G>
+  void contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx);
   int threads_for(std::size_t items) const;
   static std::size_t thread_index();  // in a parallel region: this thread's number (0 outside)
   // Thread t's bodies [first, second) of n, in a loop split `t_count` ways:
@@ -379,7 +387,7 @@ class World {
   // phase to phase; else n t / t_count.
   std::pair<std::size_t, std::size_t> body_range(std::size_t t, std::size_t t_count) const;
   template <class Law, bool kWork, bool kRecord>
-  void wall_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist, const StepContext& ctx);
+  void wall_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist, ContactChunk& chunk);
   void bond_forces(const StepContext& ctx);
   void apply_loads();
   void implicit_dashpots(const StepContext& ctx);
@@ -448,6 +456,8 @@ class World {
   std::vector<std::vector<std::size_t>> thread_moved_;  // update_broadphase: shapes that left their fat boxes
   std::vector<std::vector<ContactRecord>> thread_records_;
   std::vector<std::vector<DashpotRow>> thread_rows_;
+  std::vector<std::vector<Vec2>> thread_wall_force_;       // N, per wall
+  std::vector<std::vector<double>> thread_wall_stiffness_;  // N/m, per wall
   // The implicit moment dashpots of the step (implicit_dashpots) and the
   // solver's vectors, per body (storage reused from step to step).
   std::vector<DashpotRow> rows_;

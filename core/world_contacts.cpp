@@ -53,31 +53,48 @@ std::pair<std::size_t, std::size_t> World::body_range(std::size_t t, std::size_t
   return {n * t / t_count, n * (t + 1) / t_count};
 }
 
-// The particle pairs in one chunk, or in one chunk per thread. The pass
-// starts the bodies' force and moment sums from zero.
+// The particle pairs in one chunk, or in one chunk per thread, then the
+// wall pairs. The pass starts the bodies' force and moment sums from zero.
 //
 // Threaded, thread t owns the bodies [R_t, R_t+1): it zeroes their sums
 // and adds to them directly; a load on a body outside its range goes to
-// its spill list, added after the pass in thread order. R_t is the body of
-// the first pair of thread t's chunk: the pairs are sorted by their first
-// shape (compact_pairs) and the shapes by place (a sample's discs are laid
-// out along a Morton curve), so most pairs have both bodies in their
-// thread's range and few spill (any partition is correct; this one only
-// makes spills rare). A run is repeatable for a given thread count: each
-// body's loads are summed in pair order within its owner, then the spills
-// in thread order. Nothing is allocated after the first threaded steps:
-// the spill lists keep their storage. (The pass used to sum into a full
-// force and moment buffer per thread, zeroed every step and reduced after:
-// three more sweeps over every body, which ate the second thread's gain.)
-template <class F>
-void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
+// its spill list. R_t is the body of the first pair of thread t's chunk:
+// the pairs are sorted by their first shape (compact_pairs) and the shapes
+// by place (a sample's discs are laid out along a Morton curve), so most
+// pairs have both bodies in their thread's range and few spill (any
+// partition is correct; this one only makes spills rare). After a barrier
+// each thread adds the spills on its own bodies (every thread's list, in
+// thread order), then computes the wall contacts of its own bodies (in
+// pair order) into its own sums of the walls' loads, added after the pass
+// in thread order. A body's loads are so summed in the same order as on
+// one thread: its particle pairs, then its wall pairs. A run is repeatable
+// for a given thread count; with more threads only the walls' sums, the
+// energy terms and the order of the records differ (in round-off).
+//
+// Why the owners, not the calling thread, add the spills and the wall
+// contacts: the integration that follows runs each body on its owner
+// (body_range), and a body whose force line another core wrote last is
+// fetched from that core's cache. With the wall contacts and the spills on
+// the calling thread (~500 of the benchmark's 10^4 bodies per step), the
+// second thread integrated its half 1.6 times slower than the first (9.8
+// against 6.0 ns per body, README.md "Threads").
+//
+// Nothing is allocated after the first threaded steps: the per-thread
+// lists keep their storage. (The pass used to sum into a full force and
+// moment buffer per thread, zeroed every step and reduced after: three
+// more sweeps over every body, which ate the second thread's gain.)
+template <class F, class G>
+void World::contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx) {
   const std::size_t np = pp_.size();
   const int nt = threads_for(np);
   const bool record = ctx.record, work = ctx.track_work;
-  const std::size_t nb = bodies_.pos.size();
+  const std::size_t nb = bodies_.pos.size(), nw = walls_.force.size();
   auto finish = [this, work](const ContactChunk& c) {
-    if (work) work_.add_contacts(c.work);
-    if (c.bad_a >= 0) fail_overlap(c.bad_a, c.bad_b, c.bad_overlap, c.bad_radius);
+    if (work) {
+      work_.add_contacts(c.work);
+      work_.add_contacts(c.wall_work);
+    }
+    if (c.bad) fail_overlap(c.bad_a, c.bad_b, c.bad_overlap, c.bad_radius);
   };
   if (nt <= 1) {
     std::fill(bodies_.force.begin(), bodies_.force.end(), Vec2(0.0, 0.0));
@@ -85,13 +102,18 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
     ContactChunk c;
     c.k0 = 0;
     c.k1 = np;
+    c.own_lo = 0;
+    c.own_hi = static_cast<Index>(nb);
     c.force = bodies_.force.data();
     c.moment = bodies_.moment.data();
+    c.wall_force = walls_.force.data();
+    c.wall_stiffness = walls_.stiffness.data();
     c.records = record ? &records_ : nullptr;
     c.dissipation = ctx.dissipation ? &dissipation_ : nullptr;
     c.rows = ctx.implicit ? &rows_ : nullptr;
     c.want_elastic = ctx.elastic_now;
     chunk_of(c);
+    walls_of(c);
     finish(c);
     return;
   }
@@ -100,6 +122,8 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
   thread_records_.resize(t_count);
   thread_dissipation_.resize(t_count);
   thread_rows_.resize(t_count);
+  thread_wall_force_.resize(t_count);
+  thread_wall_stiffness_.resize(t_count);
   chunks_.assign(t_count, ContactChunk{});
   Index lo = 0;
   for (std::size_t t = 0; t < t_count; ++t) {
@@ -126,21 +150,34 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
     thread_records_[t].clear();
     thread_dissipation_[t].clear();
     thread_rows_[t].clear();
+    thread_wall_force_[t].assign(nw, Vec2(0.0, 0.0));
+    thread_wall_stiffness_[t].assign(nw, 0.0);
     c.force = bodies_.force.data();
     c.moment = bodies_.moment.data();
     c.spill = spill.data();
+    c.wall_force = thread_wall_force_[t].data();
+    c.wall_stiffness = thread_wall_stiffness_[t].data();
     c.records = record ? &thread_records_[t] : nullptr;
     c.dissipation = ctx.dissipation ? &thread_dissipation_[t] : nullptr;
     c.rows = ctx.implicit ? &thread_rows_[t] : nullptr;
     c.want_elastic = ctx.elastic_now;
     chunk_of(c);
+#pragma omp barrier
+    const auto own_span = static_cast<std::size_t>(c.own_hi - c.own_lo);
+    for (const ContactChunk& from : chunks_)
+      for (std::size_t i = 0; i < from.spilled; ++i) {
+        const SpilledLoad& l = from.spill[i];
+        if (static_cast<std::size_t>(l.body - c.own_lo) >= own_span) continue;
+        bodies_.force[static_cast<std::size_t>(l.body)] += l.force;
+        bodies_.moment[static_cast<std::size_t>(l.body)] += l.moment;
+      }
+    walls_of(c);
   }
   for (std::size_t t = 0; t < t_count; ++t) {
     const ContactChunk& c = chunks_[t];
-    for (std::size_t i = 0; i < c.spilled; ++i) {
-      const SpilledLoad& l = c.spill[i];
-      bodies_.force[static_cast<std::size_t>(l.body)] += l.force;
-      bodies_.moment[static_cast<std::size_t>(l.body)] += l.moment;
+    for (std::size_t w = 0; w < nw; ++w) {
+      walls_.force[w] += c.wall_force[w];
+      walls_.stiffness[w] += c.wall_stiffness[w];
     }
     // A row's record index was into its thread's records.
     const auto record_offset = static_cast<std::int64_t>(records_.size());
@@ -156,7 +193,7 @@ void World::particle_pass(F&& chunk_of, const StepContext& ctx) {
 }
 
 void World::contact_forces(const StepContext& ctx) {
-  // The bodies' sums start in particle_pass (each thread zeroes its own).
+  // The bodies' sums start in contact_pass (each thread zeroes its own).
   std::fill(walls_.force.begin(), walls_.force.end(), Vec2(0.0, 0.0));
   std::fill(walls_.stiffness.begin(), walls_.stiffness.end(), 0.0);
   if (ctx.record) {
@@ -197,8 +234,8 @@ void World::contact_forces(const StepContext& ctx) {
               pass.template operator()<false>();
             }
           };
-          particle_pass(chunk_of, ctx);
-          wall_contacts<Law, kWork, kRecord>(table, h.pw, ctx);
+          auto walls_of = [&](ContactChunk& c) { wall_contacts<Law, kWork, kRecord>(table, h.pw, c); };
+          contact_pass(chunk_of, walls_of, ctx);
         };
         if (ctx.track_work) {
           if (ctx.record)
@@ -294,7 +331,7 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
     const double ov = contact_overlap(rs, dist);
     const double rha = contact_rho(ra, ov), rhb = contact_rho(rb, ov);
     if (ov > ov_ratio * std::min(ra, rb)) [[unlikely]] {
-      if (chunk.bad_a < 0) chunk.fail(a, b, ov, std::min(ra, rb));  // thrown after the loop
+      chunk.fail(a, b, ov, std::min(ra, rb));  // thrown after the pass
     }
     const Index ba = kPlain ? a : body[a], bb = kPlain ? b : body[b];
 
@@ -398,13 +435,18 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
 
 template <class Law, bool kWork, bool kRecord>
 void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist,
-                          const StepContext& ctx) {
+                          ContactChunk& chunk) {
   using History = typename Law::History;
   const std::size_t np = pw_.size();
+  const auto own_lo = chunk.own_lo;
+  const auto own_span = static_cast<std::size_t>(chunk.own_hi - chunk.own_lo);
+  const bool implicit = chunk.rows != nullptr;
   ContactWork work;
   for (std::size_t k = 0; k < np; ++k) {
     const auto w = static_cast<std::size_t>(pw_[k].a);
     const auto s = static_cast<std::size_t>(pw_[k].b);
+    const Index body = shapes_.body[s];
+    if (static_cast<std::size_t>(body - own_lo) >= own_span) continue;  // another thread's body
     const Vec2& c = shapes_.world_pos[s];
     const double r = shapes_.radius[s];
     const Vec2 q = closest_point_on_segment(walls_.p0[w], walls_.p1[w], c);
@@ -423,9 +465,10 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
     const double ov = contact_overlap(r, dist);
     const double rho = contact_rho(r, ov);
     const Vec2 cp = contact_point_wall(c, rho, n);
-    if (ov > settings_.max_overlap_ratio * r) [[unlikely]]
-      fail_overlap(-static_cast<Index>(w) - 1, static_cast<Index>(s), ov, r);
-    const auto b = static_cast<std::size_t>(shapes_.body[s]);
+    if (ov > settings_.max_overlap_ratio * r) [[unlikely]] {
+      chunk.fail(-static_cast<Index>(w) - 1, static_cast<Index>(s), ov, r);  // thrown after the pass
+    }
+    const auto b = static_cast<std::size_t>(body);
     // Lever arm from B's centroid, velocity of B's material point relative
     // to the wall (kinematics.h).
     const WallContactMotion cm = wall_contact_motion(cp, walls_.vel[w], bodies_.pos[b], bodies_.vel[b], bodies_.omega[b]);
@@ -437,7 +480,7 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
     in.vs = vc.dot(t);
     in.w_rel = bodies_.omega[b];  // a wall does not rotate
     in.inv_m_sum = bodies_.inv_mass[b];  // a wall is infinitely heavy
-    if constexpr (Law::kHasMomentDashpot) in.implicit_moment_dashpot = ctx.implicit;
+    if constexpr (Law::kHasMomentDashpot) in.implicit_moment_dashpot = implicit;
     if constexpr (Law::RollingPart::kActive) {
       in.inv_i_sum = bodies_.inv_inertia[b];
       in.r_eff = r;  // 002 App. B: r_wall -> infinity
@@ -450,29 +493,29 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
     }
     const auto& p = table.at(walls_.material[w], shapes_.material[s]);
     ContactWork cw;
-    cw.want_elastic = ctx.elastic_now;
+    cw.want_elastic = chunk.want_elastic;
     const ContactOutput o = Law::template eval<kWork>(p, hist[k], in, &cw);
     const Vec2 f = o.fn * n + o.ft * t;  // on the disc
     bodies_.force[b] += f;
     bodies_.moment[b] += cross(lb, f) + o.m;
-    walls_.force[w] -= f;
+    chunk.wall_force[w] -= f;
     if constexpr (Law::kNeedsRollingVelocity) {
       // Rolling friction on a wall (rolling_laws.h): f_r / 2 on the disc's
       // centre along t (the opposite on the wall), torque rho f_r / 2.
       const Vec2 fc = (0.5 * o.fr) * t;
       bodies_.force[b] += fc;
       bodies_.moment[b] += 0.5 * rho * o.fr + cross(Vec2(c - bodies_.pos[b]), fc);
-      walls_.force[w] -= fc;
+      chunk.wall_force[w] -= fc;
     }
-    walls_.stiffness[w] += p.normal.kn;
+    chunk.wall_stiffness[w] += p.normal.kn;
     if constexpr (kRecord) {
-      records_.push_back({-static_cast<Index>(w) - 1, static_cast<Index>(s), cp, n, ov, o.fn, o.ft, o.m, o.sliding,
+      chunk.records->push_back({-static_cast<Index>(w) - 1, static_cast<Index>(s), cp, n, ov, o.fn, o.ft, o.m, o.sliding,
                           Vec2(0.0, 0.0)});
     }
     if constexpr (Law::kHasMomentDashpot) {
-      if (const double c_dash = Law::RollingPart::moment_dashpot(p.rolling); ctx.implicit && c_dash > 0.0) {
-        const std::int64_t record = kRecord ? static_cast<std::int64_t>(records_.size()) - 1 : -1;
-        rows_.push_back({-1, static_cast<Index>(b), c_dash, o.m, o.m_limit, in.w_rel, 0.0, record});
+      if (const double c_dash = Law::RollingPart::moment_dashpot(p.rolling); implicit && c_dash > 0.0) {
+        const std::int64_t record = kRecord ? static_cast<std::int64_t>(chunk.records->size()) - 1 : -1;
+        chunk.rows->push_back({-1, static_cast<Index>(b), c_dash, o.m, o.m_limit, in.w_rel, 0.0, record});
       }
     }
     if constexpr (kWork) {
@@ -480,10 +523,10 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
       work.roll += cw.roll;
       work.visc += cw.visc;
       work.elastic += cw.elastic;
-      if (ctx.dissipation && (cw.slip != 0.0 || cw.roll != 0.0)) dissipation_.push_back({cp, t, cw.slip, cw.roll});
+      if (chunk.dissipation && (cw.slip != 0.0 || cw.roll != 0.0)) chunk.dissipation->push_back({cp, t, cw.slip, cw.roll});
     }
   }
-  if constexpr (kWork) work_.add_contacts(work);
+  chunk.wall_work = work;
 }
 
 double World::elastic_energy() const {

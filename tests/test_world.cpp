@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 using namespace sb;
 
@@ -297,6 +301,112 @@ TEST(World, ThreadedStepsRepeatAndMatchOneThread) {
   }
   EXPECT_LT(worst, 1e-12);  // m: round-off over 300 steps, far below the 1e-3 m radii
   EXPECT_NEAR(two->step_work().kinetic, one->step_work().kinetic, 1e-9 * one->step_work().kinetic);
+}
+
+// Threads and walls: with two threads each thread computes the wall
+// contacts of its own bodies (World::contact_pass). A 70 x 70 grid of
+// discs (~4,900, enough pairs for the threaded loops) pressed on by four
+// walls, each wall touching a whole row or column: the left column lies
+// in the first thread's bodies, the right one in the second's, the top
+// and bottom rows in both. From the same start, one step recorded:
+//   - every wall contact's force is the same at 1 and 2 threads, bit for
+//     bit (its inputs are the start state);
+//   - each wall's total is the sum of its contacts' forces (the records,
+//     summed here), and its stiffness k_n times its contact count;
+//   - the wall records come in two groups, one after each thread's
+//     particle records: the walls were split between the threads;
+//   - a wall overlapping too much inside the threaded pass stops the run
+//     with the wall named (an exception must not leave the parallel region).
+TEST(World, ThreadedWallContactsMatchOneThreadAndTheirRecords) {
+  constexpr int n = 70;
+  constexpr double spacing = 1.95e-3;  // m
+  constexpr double kn = 1e6;           // N/m
+  constexpr double inset = 0.88e-3;    // m, wall to the centres of its row (radii 0.9-1.1 mm)
+  auto build = [&](int threads) {
+    WorldSettings s;
+    s.threads = threads;
+    auto w = std::make_unique<World>(s);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        DiscDef d;
+        d.radius = 1.0e-3 * (0.9 + 0.2 * u(rng));
+        d.position = Vec2(i * spacing, j * spacing);
+        d.velocity = Vec2(u(rng) - 0.5, u(rng) - 0.5) * 0.01;
+        w->add_disc(d);
+      }
+    const double lo = -inset, hi = (n - 1) * spacing + inset, far = 0.2;  // m
+    w->add_wall({Vec2(lo, -far), Vec2(lo, far)});  // left: the first column (i = 0)
+    w->add_wall({Vec2(hi, far), Vec2(hi, -far)});  // right: the last column
+    w->add_wall({Vec2(far, lo), Vec2(-far, lo)});  // bottom: j = 0, every column
+    w->add_wall({Vec2(-far, hi), Vec2(far, hi)});  // top
+    LinearLaw::Params p;
+    p.normal = {kn, 0.1, 0.0, true};
+    p.tangential = {kn, 0.0, 0.0, 0.5};
+    w->set_law(LawTable<LinearLaw>(1, p));
+    w->record_contacts_next_step();
+    w->step();
+    return w;
+  };
+  const auto one = build(1), two = build(2);
+  ASSERT_GT(two->candidate_pairs(), 4096);
+  auto wall_records = [](const World& w) {
+    std::map<std::pair<Index, Index>, std::pair<double, double>> m;  // (wall, shape) -> (fn, ft)
+    for (const ContactRecord& r : w.recorded_contacts())
+      if (r.a < 0) m[{r.a, r.b}] = {r.fn, r.ft};
+    return m;
+  };
+  const auto r1 = wall_records(*one), r2 = wall_records(*two);
+  ASSERT_EQ(r1.size(), r2.size());
+  ASSERT_GE(r1.size(), 4u * n - 4u);  // every disc of the outer rows touches its wall (corner discs two)
+  EXPECT_TRUE(r1 == r2);  // the same contacts with the same forces, bit for bit
+
+  for (const World* w : {one.get(), two.get()}) {
+    std::vector<Vec2> sum(4, Vec2(0.0, 0.0));
+    std::vector<int> count(4, 0);
+    for (const ContactRecord& r : w->recorded_contacts())
+      if (r.a < 0) {
+        const auto wall = static_cast<std::size_t>(-r.a - 1);
+        sum[wall] -= r.fn * r.normal + r.ft * perp(r.normal);  // the disc pushes the wall back
+        ++count[wall];
+      }
+    for (std::size_t k = 0; k < 4; ++k) {
+      EXPECT_GT(count[k], n / 2) << "wall " << k;
+      EXPECT_LT((w->walls().force[k] - sum[k]).norm(), 1e-12 * sum[k].norm()) << "wall " << k;
+      EXPECT_DOUBLE_EQ(w->walls().stiffness[k], kn * count[k]) << "wall " << k;
+    }
+  }
+
+  // Two groups of wall records at two threads: a particle record after a
+  // wall record. (On one thread they all come after the particle pairs.)
+  auto particle_after_wall = [](const World& w) {
+    bool wall_seen = false;
+    for (const ContactRecord& r : w.recorded_contacts()) {
+      if (r.a < 0) wall_seen = true;
+      else if (wall_seen) return true;
+    }
+    return false;
+  };
+  EXPECT_FALSE(particle_after_wall(*one));
+  EXPECT_TRUE(particle_after_wall(*two));
+
+  // A wall pushed in past the limit stops the next step, on one thread
+  // and on two, in either thread's bodies: the left wall (0, the first
+  // thread's) and the right one (1, the second's). Half a radius and more.
+  for (const auto [threads, wall] : {std::pair{1, 0}, std::pair{2, 0}, std::pair{2, 1}}) {
+    const auto w = build(threads);
+    const double shift = wall == 0 ? 0.7e-3 : -0.7e-3;  // m, inwards
+    w->walls().p0[wall].x() += shift;
+    w->walls().p1[wall].x() += shift;
+    const std::string expected = "contact between wall " + std::to_string(wall) + " and shape";
+    try {
+      w->step();
+      ADD_FAILURE() << "no error at " << threads << " threads, wall " << wall;
+    } catch (const InstabilityError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
 }
 
 // Energy created from nothing is caught when the ledger is on: here a
