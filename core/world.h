@@ -454,6 +454,8 @@ class World {
   // Per-thread buffers of the threaded loops (empty with one thread).
   std::vector<std::vector<SpilledLoad>> thread_spill_;
   std::vector<std::vector<std::size_t>> thread_moved_;  // update_broadphase: shapes that left their fat boxes
+  std::vector<std::vector<Index>> thread_found_;          // update_broadphase: the moved proxies' overlaps
+  std::vector<std::vector<std::size_t>> thread_found_end_;  // where each moved proxy's overlaps end in thread_found_
   std::vector<std::vector<ContactRecord>> thread_records_;
   std::vector<std::vector<DashpotRow>> thread_rows_;
   std::vector<std::vector<Vec2>> thread_wall_force_;       // N, per wall

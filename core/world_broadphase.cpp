@@ -25,6 +25,11 @@ namespace {
 // unsorted additions cost the contact pass 10-15%.
 constexpr std::size_t kCompactFraction = 128;
 constexpr std::size_t kCompactMinAdded = 64;
+// A moved proxy's query and the adding of its candidates cost about 2 us
+// (the benchmark at 10^4 discs: 0.036 s for 18,600 moves), some 64 of the
+// contact loop's iterations (threads_for's unit): a few dozen moves in a
+// step are where a second thread's queries start to pay.
+constexpr std::size_t kQueryCostInLoopItems = 64;
 // The pair key set is sized, when the tree is built, for four keys per
 // proxy, above the two to three candidate pairs per disc of a dense 2D
 // packing (five or six neighbours, each pair shared by two discs), so the
@@ -238,15 +243,50 @@ void World::update_broadphase() {
     }
   }
   profile_.proxies_moved += static_cast<std::int64_t>(moved_.size());
-  for (Index h : moved_) {
-    query_buf_.clear();
-    bp_->query(h, query_buf_);
-    // In handle order, not the tree's: the tree's shape depends on its
-    // history, which a checkpoint does not keep (World::save); the order
-    // of the pair list sets the round-off of the force sums.
-    std::sort(query_buf_.begin(), query_buf_.end());
-    for (Index o : query_buf_)
-      if (o != h) add_candidate(h, o);
+  // Each moved proxy's overlaps, in handle order, not the tree's: the
+  // tree's shape depends on its history, which a checkpoint does not keep
+  // (World::save); the order of the pair list sets the round-off of the
+  // force sums. With many moves (a sample's radius growth moves every
+  // proxy each step) the queries, which only read the tree, run on one
+  // range of moved_ per thread; the candidates are then added in moved_
+  // order, as on one thread.
+  const int nq = threads_for(moved_.size() * kQueryCostInLoopItems);
+  if (nq <= 1) {
+    for (Index h : moved_) {
+      query_buf_.clear();
+      bp_->query(h, query_buf_);
+      std::sort(query_buf_.begin(), query_buf_.end());
+      for (Index o : query_buf_)
+        if (o != h) add_candidate(h, o);
+    }
+  } else {
+    const auto t_count = static_cast<std::size_t>(nq);
+    const std::size_t m = moved_.size();
+    thread_found_.resize(t_count);
+    thread_found_end_.resize(t_count);
+#pragma omp parallel num_threads(nq)
+    {
+      const std::size_t t = thread_index();
+      std::vector<Index>& found = thread_found_[t];
+      std::vector<std::size_t>& end = thread_found_end_[t];  // found[end[i-1], end[i]): moved proxy i's overlaps
+      found.clear();
+      end.clear();
+      for (std::size_t i = m * t / t_count; i < m * (t + 1) / t_count; ++i) {
+        const std::size_t begin = found.size();
+        bp_->query(moved_[i], found);
+        std::sort(found.begin() + static_cast<std::ptrdiff_t>(begin), found.end());
+        end.push_back(found.size());
+      }
+    }
+    for (std::size_t t = 0; t < t_count; ++t) {
+      std::size_t begin = 0, i = m * t / t_count;
+      for (const std::size_t e : thread_found_end_[t]) {
+        const Index h = moved_[i++];
+        for (std::size_t k = begin; k < e; ++k)
+          if (thread_found_[t][k] != h) add_candidate(h, thread_found_[t][k]);
+        begin = e;
+      }
+    }
   }
   moved_.clear();
   if (need_compact_ || added_since_compact_ > (pp_.size() + pw_.size()) / kCompactFraction + kCompactMinAdded)

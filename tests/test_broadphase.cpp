@@ -62,11 +62,14 @@ TEST(Broadphase, QueryMatchesBruteForceFatOverlaps) {
 
 // Random polydisperse discs and a few walls, jittered by hand many times:
 // after every move the contacts the world evaluates are exactly the
-// overlapping pairs of an O(N^2) search.
-TEST(Broadphase, WorldContactsEqualBruteForceAfterManyMoves) {
+// overlapping pairs of an O(N^2) search. At `threads` threads; with two,
+// a round's queries (most of the 300 proxies move, far above the few
+// dozen at which they are split, world_broadphase.cpp) run on both.
+static void expect_contacts_equal_brute_force_after_many_moves(int threads) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   WorldSettings s;
+  s.threads = threads;
   s.max_overlap_ratio = 3.0;  // the jitter makes deep overlaps; they are fine here
   s.max_move_ratio = 1e9;
   s.dt = 1e-9;                // forces must not move anything between checks
@@ -110,7 +113,13 @@ TEST(Broadphase, WorldContactsEqualBruteForceAfterManyMoves) {
     for (const ContactRecord& c : w.recorded_contacts()) got.insert({c.a, c.b});
     ASSERT_EQ(got, want) << "round " << round;
   }
-  EXPECT_GT(w.profile().proxies_moved, 0);
+  EXPECT_GT(w.profile().proxies_moved, 60 * 64);  // rounds x the moves at which the queries are split
+}
+
+TEST(Broadphase, WorldContactsEqualBruteForceAfterManyMoves) { expect_contacts_equal_brute_force_after_many_moves(1); }
+
+TEST(Broadphase, WorldContactsEqualBruteForceAfterManyMovesQueriedOnTwoThreads) {
+  expect_contacts_equal_brute_force_after_many_moves(2);
 }
 
 // A wall disabled before the first step is out of the tree from the start:

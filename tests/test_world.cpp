@@ -394,7 +394,7 @@ TEST(World, ThreadedWallContactsMatchOneThreadAndTheirRecords) {
   // A wall pushed in past the limit stops the next step, on one thread
   // and on two, in either thread's bodies: the left wall (0, the first
   // thread's) and the right one (1, the second's). Half a radius and more.
-  for (const auto [threads, wall] : {std::pair{1, 0}, std::pair{2, 0}, std::pair{2, 1}}) {
+  for (const auto& [threads, wall] : {std::pair{1, 0}, std::pair{2, 0}, std::pair{2, 1}}) {
     const auto w = build(threads);
     const double shift = wall == 0 ? 0.7e-3 : -0.7e-3;  // m, inwards
     w->walls().p0[wall].x() += shift;
