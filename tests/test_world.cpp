@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -303,12 +304,38 @@ TEST(World, ThreadedStepsRepeatAndMatchOneThread) {
   EXPECT_NEAR(two->step_work().kinetic, one->step_work().kinetic, 1e-9 * one->step_work().kinetic);
 }
 
+// A 70 x 70 grid of discs (~4,900, enough pairs for the threaded loops),
+// each moving and turning at random, pressed on by four walls, each wall
+// touching a whole row or column: the left column lies in the first
+// thread's bodies, the right one in the second's, the top and bottom rows
+// in both.
+constexpr int kGridSide = 70;
+std::unique_ptr<World> pressed_grid(const WorldSettings& s) {
+  constexpr double spacing = 1.95e-3;  // m
+  constexpr double inset = 0.88e-3;    // m, wall to the centres of its row (radii 0.9-1.1 mm)
+  auto w = std::make_unique<World>(s);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < kGridSide; ++i)
+    for (int j = 0; j < kGridSide; ++j) {
+      DiscDef d;
+      d.radius = 1.0e-3 * (0.9 + 0.2 * u(rng));
+      d.position = Vec2(i * spacing, j * spacing);
+      d.velocity = Vec2(u(rng) - 0.5, u(rng) - 0.5) * 0.01;
+      d.omega = (u(rng) - 0.5) * 10.0;  // rad/s
+      w->add_disc(d);
+    }
+  const double lo = -inset, hi = (kGridSide - 1) * spacing + inset, far = 0.2;  // m
+  w->add_wall({Vec2(lo, -far), Vec2(lo, far)});  // left: the first column (i = 0)
+  w->add_wall({Vec2(hi, far), Vec2(hi, -far)});  // right: the last column
+  w->add_wall({Vec2(far, lo), Vec2(-far, lo)});  // bottom: j = 0, every column
+  w->add_wall({Vec2(-far, hi), Vec2(far, hi)});  // top
+  return w;
+}
+
 // Threads and walls: with two threads each thread computes the wall
-// contacts of its own bodies (World::contact_pass). A 70 x 70 grid of
-// discs (~4,900, enough pairs for the threaded loops) pressed on by four
-// walls, each wall touching a whole row or column: the left column lies
-// in the first thread's bodies, the right one in the second's, the top
-// and bottom rows in both. From the same start, one step recorded:
+// contacts of its own bodies (World::contact_pass). On pressed_grid, from
+// the same start, one step recorded:
 //   - every wall contact's force is the same at 1 and 2 threads, bit for
 //     bit (its inputs are the start state);
 //   - each wall's total is the sum of its contacts' forces (the records,
@@ -318,29 +345,11 @@ TEST(World, ThreadedStepsRepeatAndMatchOneThread) {
 //   - a wall overlapping too much inside the threaded pass stops the run
 //     with the wall named (an exception must not leave the parallel region).
 TEST(World, ThreadedWallContactsMatchOneThreadAndTheirRecords) {
-  constexpr int n = 70;
-  constexpr double spacing = 1.95e-3;  // m
-  constexpr double kn = 1e6;           // N/m
-  constexpr double inset = 0.88e-3;    // m, wall to the centres of its row (radii 0.9-1.1 mm)
+  constexpr double kn = 1e6;  // N/m
   auto build = [&](int threads) {
     WorldSettings s;
     s.threads = threads;
-    auto w = std::make_unique<World>(s);
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        DiscDef d;
-        d.radius = 1.0e-3 * (0.9 + 0.2 * u(rng));
-        d.position = Vec2(i * spacing, j * spacing);
-        d.velocity = Vec2(u(rng) - 0.5, u(rng) - 0.5) * 0.01;
-        w->add_disc(d);
-      }
-    const double lo = -inset, hi = (n - 1) * spacing + inset, far = 0.2;  // m
-    w->add_wall({Vec2(lo, -far), Vec2(lo, far)});  // left: the first column (i = 0)
-    w->add_wall({Vec2(hi, far), Vec2(hi, -far)});  // right: the last column
-    w->add_wall({Vec2(far, lo), Vec2(-far, lo)});  // bottom: j = 0, every column
-    w->add_wall({Vec2(-far, hi), Vec2(far, hi)});  // top
+    auto w = pressed_grid(s);
     LinearLaw::Params p;
     p.normal = {kn, 0.1, 0.0, true};
     p.tangential = {kn, 0.0, 0.0, 0.5};
@@ -359,7 +368,7 @@ TEST(World, ThreadedWallContactsMatchOneThreadAndTheirRecords) {
   };
   const auto r1 = wall_records(*one), r2 = wall_records(*two);
   ASSERT_EQ(r1.size(), r2.size());
-  ASSERT_GE(r1.size(), 4u * n - 4u);  // every disc of the outer rows touches its wall (corner discs two)
+  ASSERT_GE(r1.size(), 4u * kGridSide - 4u);  // every disc of the outer rows touches its wall (corner discs two)
   EXPECT_TRUE(r1 == r2);  // the same contacts with the same forces, bit for bit
 
   for (const World* w : {one.get(), two.get()}) {
@@ -372,7 +381,7 @@ TEST(World, ThreadedWallContactsMatchOneThreadAndTheirRecords) {
         ++count[wall];
       }
     for (std::size_t k = 0; k < 4; ++k) {
-      EXPECT_GT(count[k], n / 2) << "wall " << k;
+      EXPECT_GT(count[k], kGridSide / 2) << "wall " << k;
       EXPECT_LT((w->walls().force[k] - sum[k]).norm(), 1e-12 * sum[k].norm()) << "wall " << k;
       EXPECT_DOUBLE_EQ(w->walls().stiffness[k], kn * count[k]) << "wall " << k;
     }
@@ -406,6 +415,52 @@ TEST(World, ThreadedWallContactsMatchOneThreadAndTheirRecords) {
     } catch (const InstabilityError& e) {
       EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
     }
+  }
+}
+
+// The implicit moment dashpots' rows (World::implicit_dashpots) with two
+// threads: each thread lists its particle rows, then its wall rows, each
+// pointing at its record in the thread's own records, re-pointed when the
+// lists are joined. With 003's rolling friction and a moment dashpot on
+// pressed_grid's turning discs, every recorded contact carries its
+// dashpot's moment: the same moment at one and two threads (to the
+// solver's tolerance, relative residual 1e-6: its rows come in another
+// order), wall contacts included. A row pointing at another contact's
+// record would move that moment to it.
+TEST(World, ThreadedImplicitDashpotRowsReachTheirRecords) {
+  auto build = [](int threads) {
+    WorldSettings s;
+    s.threads = threads;
+    s.implicit_dashpots = true;
+    auto w = pressed_grid(s);
+    RollingFrictionLaw::Params p;
+    p.normal = {1e6, 0.1, 0.0, true};     // N/m
+    p.tangential = {1e6, 0.0, 0.0, 0.5};  // N/m
+    p.rolling = {0.0, 0.0, 0.0, 0.0, 1e-7, 1e6};  // a moment dashpot (N m s/rad), its cap out of reach
+    w->set_law(LawTable<RollingFrictionLaw>(1, p));
+    w->record_contacts_next_step();
+    w->step();
+    return w;
+  };
+  const auto one = build(1), two = build(2);
+  auto moments = [](const World& w) {
+    std::map<std::pair<Index, Index>, double> m;  // (a, b) -> N m
+    for (const ContactRecord& r : w.recorded_contacts()) m[{r.a, r.b}] = r.m;
+    return m;
+  };
+  const auto m1 = moments(*one), m2 = moments(*two);
+  ASSERT_EQ(m1.size(), m2.size());
+  double largest = 0.0;
+  int wall_moments = 0;
+  for (const auto& [key, m] : m1) {
+    largest = std::max(largest, std::fabs(m));
+    if (key.first < 0 && m != 0.0) ++wall_moments;
+  }
+  ASSERT_GT(largest, 0.0);
+  EXPECT_GT(wall_moments, 2 * kGridSide);  // the wall contacts carry moments too
+  for (const auto& [key, m] : m1) {
+    ASSERT_TRUE(m2.count(key)) << key.first << " " << key.second;
+    EXPECT_NEAR(m2.at(key), m, 1e-4 * largest) << "contact " << key.first << " " << key.second;
   }
 }
 
