@@ -145,6 +145,10 @@ void World::contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx) {
     ContactChunk& c = chunks_[t];
     std::fill(bodies_.force.begin() + c.own_lo, bodies_.force.begin() + c.own_hi, Vec2(0.0, 0.0));
     std::fill(bodies_.moment.begin() + c.own_lo, bodies_.moment.begin() + c.own_hi, 0.0);
+    // Room for the most a chunk can spill, two loads a pair, so that the
+    // loop never checks: a list grown in the loop (push_back) made the
+    // threaded pass 18% slower (README.md "Threads"), for ~170 bytes per
+    // disc saved at 10^5.
     std::vector<SpilledLoad>& spill = thread_spill_[t];
     if (spill.size() < 2 * (c.k1 - c.k0) + 1) spill.resize(2 * (c.k1 - c.k0) + 1);
     thread_records_[t].clear();
