@@ -14,21 +14,30 @@ PolarAccumulator::PolarAccumulator(int sectors) {
   if (sectors < 2 || sectors % 2 != 0)
     throw InputError("PolarAccumulator: sectors must be even and >= 2, got " + std::to_string(sectors));
   sums_.assign(static_cast<std::size_t>(sectors), 0.0);
+  width_ = 2.0 * kPi / static_cast<double>(sums_.size());
 }
 
 int PolarAccumulator::line_sector(double theta) const {
-  double t = std::fmod(theta, kPi);  // the line's angle in [0, pi)
+  // The line's angle in [0, pi): fmod(theta, pi), then shifted by pi when
+  // negative. For the angles atan2 returns, [-pi, pi], fmod is theta
+  // itself but at +-pi (+-0), and the shifts alone give the same t: the
+  // fast path, with the same sector for every such theta (fmod was a
+  // third of a biaxial run's polar binning, which is some 10% of a
+  // two-thread shearing step's samples, all on the first thread).
+  double t = theta;
+  if (!(std::fabs(t) <= kPi)) t = std::fmod(theta, kPi);
   if (t < 0.0) t += kPi;
   if (t >= kPi) t -= kPi;
   const int half = sectors() / 2;
-  return std::clamp(static_cast<int>(std::floor(t / sector_width())), 0, half - 1);
+  return std::clamp(static_cast<int>(std::floor(t / width_)), 0, half - 1);
 }
 
 void PolarAccumulator::add_angle(double theta, double work) {
   if (!std::isfinite(theta)) throw InputError("PolarAccumulator: direction angle is not finite");
-  const int k = line_sector(theta);
-  sums_[static_cast<std::size_t>(k)] += 0.5 * work;                  // theta
-  sums_[static_cast<std::size_t>(k + sectors() / 2)] += 0.5 * work;  // theta + 180 deg
+  const auto k = static_cast<std::size_t>(line_sector(theta));
+  const double half_work = 0.5 * work;
+  sums_[k] += half_work;                     // theta
+  sums_[k + sums_.size() / 2] += half_work;  // theta + 180 deg
 }
 
 void PolarAccumulator::add(const Vec2& direction, double work) {

@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 using namespace sb;
 
@@ -112,6 +114,34 @@ TEST(AnalysisPolar, NormalisedByTheMeanOverSectors) {
   for (double v : iso.normalised()) EXPECT_NEAR(v, 1.0, 1e-12);
   EXPECT_THROW(PolarAccumulator(35), InputError);
   EXPECT_THROW(iso.add(Vec2(0, 0), 1.0), InputError);
+}
+
+// The sector of a line, against its definition written out here: the
+// angle modulo pi by fmod, shifted into [0, pi), over the sector width
+// 2 pi / sectors, floored. line_sector skips the fmod for the angles atan2
+// returns; every angle must still land where the definition puts it: the
+// sector edges and their neighbours one ulp either side, +-pi, +-0,
+// angles out of [-pi, pi], and atan2 of random directions.
+TEST(AnalysisPolar, LineSectorFollowsItsDefinitionAtEveryEdge) {
+  for (const int sectors : {36, 2, 72}) {
+    const PolarAccumulator p(sectors);
+    const double w = 2.0 * kPi / sectors;  // rad
+    auto defined = [&](double theta) {
+      double t = std::fmod(theta, kPi);
+      if (t < 0.0) t += kPi;
+      if (t >= kPi) t -= kPi;
+      return std::clamp(static_cast<int>(std::floor(t / w)), 0, sectors / 2 - 1);
+    };
+    std::vector<double> angles{kPi, -kPi, 0.0, -0.0, 7.0, -10.0, 3.0 * kPi, -2.5 * kPi};
+    for (int k = -sectors; k <= sectors; ++k) {
+      const double edge = k * w;
+      angles.insert(angles.end(), {edge, std::nextafter(edge, 10.0), std::nextafter(edge, -10.0)});
+    }
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> g(0.0, 1.0);
+    for (int k = 0; k < 100000; ++k) angles.push_back(std::atan2(g(rng), g(rng)));
+    for (const double theta : angles) ASSERT_EQ(p.line_sector(theta), defined(theta)) << sectors << " sectors, theta " << theta;
+  }
 }
 
 TEST(AnalysisPolar, SectorsSumToTheTotalWorkAndArePointSymmetric) {
