@@ -4,6 +4,7 @@ add_library(shearband_analysis
   contact_stats.cpp
   convergence.cpp
   critical_state.cpp
+  dissipation_binning.cpp
   dissipation_map.cpp
   effective_strain.cpp
   energy_ratios.cpp

@@ -63,6 +63,13 @@ bool PolarAccumulator::assign(std::span<const double> sums) {
   return true;
 }
 
+void PolarAccumulator::add_sums(const PolarAccumulator& other) {
+  if (other.sums_.size() != sums_.size())
+    throw InputError("PolarAccumulator: adding " + std::to_string(other.sums_.size()) + " sectors to " +
+                     std::to_string(sums_.size()));
+  for (std::size_t k = 0; k < sums_.size(); ++k) sums_[k] += other.sums_[k];
+}
+
 void PolarAccumulator::clear() {
   std::fill(sums_.begin(), sums_.end(), 0.0);
 }

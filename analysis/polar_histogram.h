@@ -38,6 +38,9 @@ class PolarAccumulator {
   // sums / mean(sums) (001 §4.4); NaN everywhere while the total is zero.
   std::vector<double> normalised() const;
   void clear();
+  // Adds another accumulator's sums, sector by sector (its sectors() must
+  // be the same).
+  void add_sums(const PolarAccumulator& other);
   // The sums as a checkpoint kept them (sectors() of them; false if not).
   bool assign(std::span<const double> sums);
 

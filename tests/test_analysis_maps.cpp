@@ -1,4 +1,5 @@
 // Friction-dissipation map and polar accumulator (001 §4.3-4.4).
+#include "analysis/dissipation_binning.h"
 #include "analysis/dissipation_map.h"
 #include "analysis/polar_histogram.h"
 #include "core/errors.h"
@@ -156,4 +157,67 @@ TEST(AnalysisPolar, SectorsSumToTheTotalWorkAndArePointSymmetric) {
   }
   EXPECT_NEAR(p.total(), sum, 1e-10 * sum);
   for (int k = 0; k < 18; ++k) EXPECT_DOUBLE_EQ(p.sums()[k], p.sums()[k + 18]);
+}
+
+// The binning of a step's dissipating contacts (analysis/dissipation_binning.h)
+// against the plain loop it replaces: 20,000 contacts at random, some
+// outside the map. On one thread the map and the histogram are the
+// loop's, bit for bit; on two the map still is (one thread bins all of
+// it, in list order) and the histogram's sectors agree to round-off, the
+// same again when repeated; an error in the second thread's share (a
+// tangent that is NaN) reaches the caller as the histogram's InputError.
+TEST(AnalysisDissipationBinning, TwoThreadsGiveTheLoopsMapAndItsHistogramToRoundOff) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<ContactDissipation> d(20000);
+  for (ContactDissipation& c : d) {
+    c.point = Vec2(u(rng) * 0.11 - 0.005, u(rng) * 0.11 - 0.005);  // m, the map covers [0, 0.1]^2
+    const double a = 2.0 * kPi * u(rng);
+    c.tangent = Vec2(std::cos(a), std::sin(a));
+    c.slip = u(rng) * 1e-6;                        // J
+    c.roll = u(rng) < 0.5 ? 0.0 : u(rng) * 1e-7;  // J
+  }
+  auto fresh_map = [] { return DissipationMap(Vec2(0.0, 0.0), 1e-3, 100, 100); };
+  DissipationMap map_loop = fresh_map();
+  PolarAccumulator polar_loop(36);
+  for (const ContactDissipation& c : d) {
+    map_loop.add(c.point, c.slip + c.roll);
+    polar_loop.add(c.tangent, c.slip + c.roll);
+  }
+  ASSERT_GT(map_loop.outside(), 0.0);
+  auto same_map = [&](const DissipationMap& m) {
+    return std::equal(m.values().begin(), m.values().end(), map_loop.values().begin()) &&
+           m.outside() == map_loop.outside();
+  };
+
+  DissipationBinning binning;
+  DissipationMap map1 = fresh_map();
+  PolarAccumulator polar1(36);
+  binning.add(d, &map1, &polar1, 1);
+  EXPECT_TRUE(same_map(map1));
+  for (int k = 0; k < 36; ++k) EXPECT_EQ(polar1.sums()[k], polar_loop.sums()[k]) << "sector " << k;
+
+  std::vector<double> first_two;
+  for (int repeat = 0; repeat < 2; ++repeat) {
+    DissipationMap map2 = fresh_map();
+    PolarAccumulator polar2(36);
+    binning.add(d, &map2, &polar2, 2);
+    EXPECT_TRUE(same_map(map2));
+    for (int k = 0; k < 36; ++k)
+      EXPECT_NEAR(polar2.sums()[k], polar_loop.sums()[k], 1e-12 * polar_loop.total()) << "sector " << k;
+    if (repeat == 0) first_two.assign(polar2.sums().begin(), polar2.sums().end());
+    else EXPECT_TRUE(std::equal(first_two.begin(), first_two.end(), polar2.sums().begin()));
+  }
+
+  // Either accumulator alone.
+  PolarAccumulator polar_only(36);
+  binning.add(d, nullptr, &polar_only, 2);
+  EXPECT_NEAR(polar_only.total(), polar_loop.total(), 1e-12 * polar_loop.total());
+  DissipationMap map_only = fresh_map();
+  binning.add(d, &map_only, nullptr, 2);
+  EXPECT_TRUE(same_map(map_only));
+
+  d.back().tangent = Vec2(std::nan(""), 0.0);  // in the second thread's share
+  PolarAccumulator polar_bad(36);
+  EXPECT_THROW(binning.add(d, nullptr, &polar_bad, 2), InputError);
 }

@@ -1,6 +1,7 @@
 #include "cases/app/bench.h"
 
 #include "analysis/contact_stats.h"
+#include "analysis/dissipation_binning.h"
 #include "analysis/dissipation_map.h"
 #include "analysis/fabric.h"
 #include "analysis/polar_histogram.h"
@@ -169,6 +170,7 @@ nlohmann::json run_bench_law(const BenchOptions& o) {
   // Accumulators as a biaxial run attaches them (biaxial_outputs.cpp).
   std::optional<DissipationMap> map;
   std::optional<PolarAccumulator> polar;
+  DissipationBinning binning;
   if (o.accumulators != "none") {
     w.track_work(true);
     w.elastic_energy_every_step(false);
@@ -179,10 +181,7 @@ nlohmann::json run_bench_law(const BenchOptions& o) {
     map.emplace(Vec2(-0.1 * L, -0.1 * L), pixel, cells, cells);
     polar.emplace(36);
     w.set_dissipation_observer([&](const std::vector<ContactDissipation>& d) {
-      for (const ContactDissipation& c : d) {
-        map->add(c.point, c.slip + c.roll);
-        polar->add(c.tangent, c.slip + c.roll);
-      }
+      binning.add(d, &*map, &*polar, w.settings().threads);  // as a biaxial run bins them
     });
   }
   // Records as a biaxial run makes them (biaxial_shear.cpp): the contacts

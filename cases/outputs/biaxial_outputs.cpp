@@ -21,6 +21,7 @@
 #include "cases/outputs/biaxial_outputs.h"
 
 #include "analysis/contact_stats.h"
+#include "analysis/dissipation_binning.h"
 #include "analysis/effective_strain.h"
 #include "analysis/fabric.h"
 #include "cases/input/outputs_spec.h"
@@ -65,6 +66,7 @@ struct BiaxialOutputs::Impl {
   std::vector<BodyPair> neighbours;
   std::optional<DissipationMap> map;
   std::optional<PolarAccumulator> polar;
+  DissipationBinning binning;  // fills map and polar from the world's dissipation observer
 
   std::size_t next_strain = 0;
   std::int64_t next_every = 0;  // the next multiple of fields.every_strain to write
@@ -87,11 +89,8 @@ struct BiaxialOutputs::Impl {
     Impl* im = this;
     w.set_dissipation_observer([im, wp](const std::vector<ContactDissipation>& d) {
       if (wp->step_work().first) return;  // the ledger's first step counts nothing (energy_ledger.h)
-      for (const ContactDissipation& c : d) {
-        const double work = c.slip + c.roll;  // J, 001 §4.3: sliding and rolling work
-        if (im->map) im->map->add(c.point, work);
-        if (im->polar) im->polar->add(c.tangent, work);
-      }
+      // 001 §4.3-4.4: sliding and rolling work, on the world's threads.
+      im->binning.add(d, im->map ? &*im->map : nullptr, im->polar ? &*im->polar : nullptr, wp->settings().threads);
     });
     // The observer is called only while work is tracked; the runner
     // tracks it when output.energy is on, this makes sure of it (and

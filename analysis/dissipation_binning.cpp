@@ -1,0 +1,74 @@
+#include "analysis/dissipation_binning.h"
+
+#include <algorithm>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace sb {
+
+namespace {
+
+// Lists shorter than this are binned on one thread: a parallel region
+// costs a few microseconds, the binning ~30 ns a contact (as the contact
+// loop's kMinItemsPerThreadedLoop, core/world_contacts.cpp).
+constexpr std::size_t kMinContactsPerThreadedBinning = 4096;
+
+// The calling thread's share of the polar binning, which also bins the
+// whole map: 2/5, where the two threads' work comes out even if the map
+// costs a fifth of the polar binning (perf of 001's disc case: the map's
+// pixel and its loop ~2% of the samples, the polar binning ~10%).
+constexpr double kFirstPolarShare = 0.4;
+
+double work_of(const ContactDissipation& c) { return c.slip + c.roll; }  // J, 001 §4.3
+
+}  // namespace
+
+void DissipationBinning::add(const std::vector<ContactDissipation>& d, DissipationMap* map, PolarAccumulator* polar,
+                             int threads) {
+  int nt = 1;
+#ifdef _OPENMP
+  if (polar && d.size() >= kMinContactsPerThreadedBinning) nt = std::max(1, threads);
+#else
+  (void)threads;
+#endif
+  if (nt <= 1) {
+    for (const ContactDissipation& c : d) {
+      if (map) map->add(c.point, work_of(c));
+      if (polar) polar->add(c.tangent, work_of(c));
+    }
+    return;
+  }
+  const auto t_count = static_cast<std::size_t>(nt);
+  if (parts_.size() != t_count || parts_[0].sectors() != polar->sectors())
+    parts_.assign(t_count, PolarAccumulator(polar->sectors()));
+  // Thread t bins the polar part [cut(t), cut(t + 1)).
+  const std::size_t n = d.size();
+  const auto first = static_cast<std::size_t>(kFirstPolarShare * static_cast<double>(n));
+  auto cut = [&](std::size_t t) {
+    return t == 0 ? 0 : first + (n - first) * (t - 1) / (t_count - 1);
+  };
+  failed_.assign(t_count, nullptr);
+#pragma omp parallel num_threads(nt)
+  {
+#ifdef _OPENMP
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+#else
+    const std::size_t t = 0;
+#endif
+    try {
+      if (t == 0 && map)
+        for (const ContactDissipation& c : d) map->add(c.point, work_of(c));
+      PolarAccumulator& part = parts_[t];
+      part.clear();
+      for (std::size_t i = cut(t); i < cut(t + 1); ++i) part.add(d[i].tangent, work_of(d[i]));
+    } catch (...) {
+      failed_[t] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : failed_)
+    if (e) std::rethrow_exception(e);
+  for (const PolarAccumulator& part : parts_) polar->add_sums(part);
+}
+
+}  // namespace sb

@@ -1,0 +1,36 @@
+// A step's dissipating contacts (World's dissipation observer) binned into
+// the dissipation map (001 §4.3, by contact point) and the polar
+// histogram (001 §4.4, by tangential direction): each contact's sliding
+// plus rolling work.
+//
+// With threads, the polar binning (atan2 and the sector, a tenth of a
+// biaxial run's shearing step on two threads, all of it on the calling
+// thread before) is split: the calling thread bins the map, every
+// contact in list order, and the first share of the list into a polar
+// part of its own; the others bin the rest into theirs; the parts are
+// added to the histogram in thread order. The map is so the same at any
+// thread count; the histogram differs between counts in round-off and
+// repeats bit for bit at a given count.
+#pragma once
+
+#include "analysis/dissipation_map.h"
+#include "analysis/polar_histogram.h"
+#include "core/world.h"
+
+#include <exception>
+#include <vector>
+
+namespace sb {
+
+class DissipationBinning {
+ public:
+  // Adds the work of each of `d` to `map` and `polar` (either may be
+  // null), on up to `threads` threads (one for short lists).
+  void add(const std::vector<ContactDissipation>& d, DissipationMap* map, PolarAccumulator* polar, int threads);
+
+ private:
+  std::vector<PolarAccumulator> parts_;    // per thread, kept from step to step
+  std::vector<std::exception_ptr> failed_;  // per thread: an exception must not leave the parallel region
+};
+
+}  // namespace sb
