@@ -66,10 +66,11 @@ std::pair<std::size_t, std::size_t> World::body_range(std::size_t t, std::size_t
 // each thread adds the spills on its own bodies (every thread's list, in
 // thread order), then computes the wall contacts of its own bodies (in
 // pair order) into its own sums of the walls' loads, added after the pass
-// in thread order. A body's loads are so summed in the same order as on
-// one thread: its particle pairs, then its wall pairs. A run is repeatable
-// for a given thread count; with more threads only the walls' sums, the
-// energy terms and the order of the records differ (in round-off).
+// in thread order. A body's loads are summed in its owner's pair order,
+// then the spills on it in thread order, then its wall pairs in pair
+// order (on one thread: its particle pairs, then its wall pairs). A run
+// is repeatable for a given thread count; between counts the sums differ
+// in round-off, and the records come in another order.
 //
 // Why the owners, not the calling thread, add the spills and the wall
 // contacts: the integration that follows runs each body on its owner
