@@ -1,18 +1,10 @@
 #include "analysis/dissipation_binning.h"
 
-#include <algorithm>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include "core/threads.h"
 
 namespace sb {
 
 namespace {
-
-// Lists shorter than this are binned on one thread: a parallel region
-// costs a few microseconds, the binning ~30 ns a contact (as the contact
-// loop's kMinItemsPerThreadedLoop, core/world_contacts.cpp).
-constexpr std::size_t kMinContactsPerThreadedBinning = 4096;
 
 // The calling thread's share of the polar binning, which also bins the
 // whole map: 2/5, where the two threads' work comes out even if the map
@@ -26,12 +18,9 @@ double work_of(const ContactDissipation& c) { return c.slip + c.roll; }  // J, 0
 
 void DissipationBinning::add(const std::vector<ContactDissipation>& d, DissipationMap* map, PolarAccumulator* polar,
                              int threads) {
-  int nt = 1;
-#ifdef _OPENMP
-  if (polar && d.size() >= kMinContactsPerThreadedBinning) nt = std::max(1, threads);
-#else
-  (void)threads;
-#endif
+  // A short list on one thread (core/threads.h: the binning costs ~30 ns
+  // a contact, as the contact loop's pairs).
+  const int nt = polar ? threads_for(d.size(), threads) : 1;
   if (nt <= 1) {
     for (const ContactDissipation& c : d) {
       if (map) map->add(c.point, work_of(c));
@@ -51,11 +40,7 @@ void DissipationBinning::add(const std::vector<ContactDissipation>& d, Dissipati
   failed_.assign(t_count, nullptr);
 #pragma omp parallel num_threads(nt)
   {
-#ifdef _OPENMP
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-#else
-    const std::size_t t = 0;
-#endif
+    const std::size_t t = thread_index();
     try {
       if (t == 0 && map)
         for (const ContactDissipation& c : d) map->add(c.point, work_of(c));

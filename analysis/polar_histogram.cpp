@@ -14,7 +14,6 @@ PolarAccumulator::PolarAccumulator(int sectors) {
   if (sectors < 2 || sectors % 2 != 0)
     throw InputError("PolarAccumulator: sectors must be even and >= 2, got " + std::to_string(sectors));
   sums_.assign(static_cast<std::size_t>(sectors), 0.0);
-  width_ = 2.0 * kPi / static_cast<double>(sums_.size());
 }
 
 int PolarAccumulator::line_sector(double theta) const {
@@ -29,7 +28,7 @@ int PolarAccumulator::line_sector(double theta) const {
   if (t < 0.0) t += kPi;
   if (t >= kPi) t -= kPi;
   const int half = sectors() / 2;
-  return std::clamp(static_cast<int>(std::floor(t / width_)), 0, half - 1);
+  return std::clamp(static_cast<int>(std::floor(t / sector_width())), 0, half - 1);
 }
 
 void PolarAccumulator::add_angle(double theta, double work) {

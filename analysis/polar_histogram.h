@@ -29,7 +29,7 @@ class PolarAccumulator {
 
   // Sector of the LINE at angle theta: in [0, sectors/2) (its partner is + sectors/2).
   int line_sector(double theta) const;
-  double sector_width() const { return width_; }  // rad, 2 pi / sectors
+  double sector_width() const { return 2.0 * kPi / static_cast<double>(sums_.size()); }  // rad
   double sector_centre(int k) const { return (k + 0.5) * sector_width(); }               // rad, CCW+
   int sectors() const { return static_cast<int>(sums_.size()); }
 
@@ -46,7 +46,6 @@ class PolarAccumulator {
 
  private:
   std::vector<double> sums_;
-  double width_ = 0.0;  // rad, 2 pi / sectors
 };
 
 }  // namespace sb

@@ -379,8 +379,7 @@ class World {
                          ContactChunk& chunk) const;
   template <class F, class G>
   void contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx);
-  int threads_for(std::size_t items) const;
-  static std::size_t thread_index();  // in a parallel region: this thread's number (0 outside)
+  int threads_for(std::size_t items) const;  // the setting, or one for a short loop (core/threads.h)
   // Thread t's bodies [first, second) of n, in a loop split `t_count` ways:
   // the last threaded contact pass's own ranges (chunks_) when it split as
   // many ways, so that each thread's bodies stay in its core's cache from

@@ -1,6 +1,7 @@
 // The broadphase side of the step: initialisation, the Box2D tree built
 // from the state, the update_shapes and update_broadphase phases, and the
 // candidate pair lists (added, de-duplicated, compacted).
+#include "core/threads.h"
 #include "core/world.h"
 
 #include <algorithm>
@@ -250,42 +251,38 @@ void World::update_broadphase() {
   // proxy each step) the queries, which only read the tree, run on one
   // range of moved_ per thread; the candidates are then added in moved_
   // order, as on one thread.
-  const int nq = threads_for(moved_.size() * kQueryCostInLoopItems);
+  const std::size_t m = moved_.size();
+  const int nq = threads_for(m * kQueryCostInLoopItems);
+  const auto t_count = static_cast<std::size_t>(nq);
+  thread_found_.resize(t_count);
+  thread_found_end_.resize(t_count);
+  // Thread t's share, moved_[m t / t_count, m (t + 1) / t_count): each
+  // proxy's overlaps, sorted, in found[end[i-1], end[i]).
+  auto query_share = [&](std::size_t t) {
+    std::vector<Index>& found = thread_found_[t];
+    std::vector<std::size_t>& end = thread_found_end_[t];
+    found.clear();
+    end.clear();
+    for (std::size_t i = m * t / t_count; i < m * (t + 1) / t_count; ++i) {
+      const std::size_t begin = found.size();
+      bp_->query(moved_[i], found);
+      std::sort(found.begin() + static_cast<std::ptrdiff_t>(begin), found.end());
+      end.push_back(found.size());
+    }
+  };
   if (nq <= 1) {
-    for (Index h : moved_) {
-      query_buf_.clear();
-      bp_->query(h, query_buf_);
-      std::sort(query_buf_.begin(), query_buf_.end());
-      for (Index o : query_buf_)
-        if (o != h) add_candidate(h, o);
-    }
+    query_share(0);
   } else {
-    const auto t_count = static_cast<std::size_t>(nq);
-    const std::size_t m = moved_.size();
-    thread_found_.resize(t_count);
-    thread_found_end_.resize(t_count);
 #pragma omp parallel num_threads(nq)
-    {
-      const std::size_t t = thread_index();
-      std::vector<Index>& found = thread_found_[t];
-      std::vector<std::size_t>& end = thread_found_end_[t];  // found[end[i-1], end[i]): moved proxy i's overlaps
-      found.clear();
-      end.clear();
-      for (std::size_t i = m * t / t_count; i < m * (t + 1) / t_count; ++i) {
-        const std::size_t begin = found.size();
-        bp_->query(moved_[i], found);
-        std::sort(found.begin() + static_cast<std::ptrdiff_t>(begin), found.end());
-        end.push_back(found.size());
-      }
-    }
-    for (std::size_t t = 0; t < t_count; ++t) {
-      std::size_t begin = 0, i = m * t / t_count;
-      for (const std::size_t e : thread_found_end_[t]) {
-        const Index h = moved_[i++];
-        for (std::size_t k = begin; k < e; ++k)
-          if (thread_found_[t][k] != h) add_candidate(h, thread_found_[t][k]);
-        begin = e;
-      }
+    query_share(thread_index());
+  }
+  for (std::size_t t = 0; t < t_count; ++t) {
+    std::size_t begin = 0, i = m * t / t_count;
+    for (const std::size_t e : thread_found_end_[t]) {
+      const Index h = moved_[i++];
+      for (std::size_t k = begin; k < e; ++k)
+        if (thread_found_[t][k] != h) add_candidate(h, thread_found_[t][k]);
+      begin = e;
     }
   }
   moved_.clear();

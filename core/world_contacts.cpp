@@ -5,46 +5,16 @@
 // optional energy / recording work are template parameters, chosen once per
 // step outside the loop.
 #include "core/kinematics.h"
+#include "core/threads.h"
 #include "core/world.h"
 
 #include <algorithm>
 #include <cmath>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace sb {
 
-namespace {
-
-// Loops shorter than this run on one thread whatever the setting: a
-// thread's share must pay for clearing and summing its own force buffers
-// (two arrays over all bodies) and for waking the team, a few microseconds.
-// The contact loop and the integrator cost ~15-50 ns per item (README.md "Design:
-// Performance budget"), so a few thousand items is where a second thread
-// starts to pay. The value is a round number, not a measured optimum.
-constexpr std::size_t kMinItemsPerThreadedLoop = 4096;
-
-}  // namespace
-
-// Threads for a loop of `items` iterations: the setting, but one for small
-// loops (kMinItemsPerThreadedLoop).
-int World::threads_for(std::size_t items) const {
-#ifdef _OPENMP
-  return items < kMinItemsPerThreadedLoop ? 1 : std::max(1, settings_.threads);
-#else
-  (void)items;
-  return 1;
-#endif
-}
-
-std::size_t World::thread_index() {
-#ifdef _OPENMP
-  return static_cast<std::size_t>(omp_get_thread_num());
-#else
-  return 0;
-#endif
-}
+// Threads for a loop of `items` iterations (core/threads.h).
+int World::threads_for(std::size_t items) const { return sb::threads_for(items, settings_.threads); }
 
 std::pair<std::size_t, std::size_t> World::body_range(std::size_t t, std::size_t t_count) const {
   const std::size_t n = bodies_.pos.size();

@@ -54,7 +54,7 @@ using namespace sb::cases;
 
 namespace {
 
-// core/world_contacts.cpp, kMinItemsPerThreadedLoop: a loop over fewer
+// core/threads.h, kMinItemsPerThreadedLoop: a loop over fewer
 // items (contact pass: grain-grain candidate pairs; integrator: bodies)
 // runs on one thread whatever WorldSettings::threads says.
 constexpr Index kThreadedLoopItems = 4096;
