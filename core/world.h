@@ -84,7 +84,7 @@ struct WorldSettings {
   Vec2 gravity{0.0, 0.0};          // m/s^2
   double local_damping = 0.0;      // PFC2D non-viscous damping coefficient alpha, [0, 1)
   double skin = 0.0;               // m, broadphase margin; 0: skin_ratio * smallest radius
-  double skin_ratio = 0.1;         // of the smallest radius, when skin = 0
+  double skin_ratio = 0.2;         // of the smallest radius, when skin = 0 (world_broadphase.cpp: why 0.2)
   double dt = 0.0;                 // s, fixed step; 0: automatic (dt_safety * critical step)
   double dt_safety = 0.5;          // (0, 1]
   int dt_interval = 100;           // steps between re-estimates of the critical step
@@ -185,6 +185,11 @@ class World {
   // EnergyLedger balances exactly on the measured steps only).
   void elastic_energy_every_step(bool every_step) { work_.elastic_every_step(every_step); }
   void measure_elastic_next_step() { work_.measure_elastic_next_step(); }
+  // The contact pass prefetches the second disc of each pair from this
+  // many plain discs (-1: from the measured threshold, world_contacts.cpp
+  // kPrefetchFromBodies). Prefetching never changes a result; tests set 0
+  // to run the prefetching loop on a small scene.
+  void set_prefetch_from(Index bodies) { prefetch_from_ = bodies; }
   // The apply_loads phase: called once per step after the contact forces,
   // it sets external forces and moments in loads() (membrane pressure, a
   // prescribed moment, ...); they are added to the bodies and their work is
@@ -359,6 +364,7 @@ class World {
     std::vector<DashpotRow>* rows = nullptr;              // when StepContext::implicit
     std::vector<ContactDissipation>* dissipation = nullptr;  // when observed
     bool want_elastic = false;  // StepContext::elastic_now
+    bool prefetch = false;      // prefetch the second body of the pair kPrefetchPairs ahead (world_contacts.cpp)
     Vec2* wall_force = nullptr;        // N, per wall
     double* wall_stiffness = nullptr;  // N/m, per wall: the sum of its contacts' k_n
     ContactWork work, wall_work;
@@ -374,12 +380,13 @@ class World {
       bad_radius = r;
     }
   };
-  template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows, bool kSplit>
+  template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows, bool kSplit, bool kPrefetch>
   void particle_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist,
                          ContactChunk& chunk) const;
   template <class F, class G>
   void contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx);
   int threads_for(std::size_t items) const;  // the setting, or one for a short loop (core/threads.h)
+  bool prefetch_pays() const;                // enough bodies to prefetch (set_prefetch_from)
   // Thread t's bodies [first, second) of n, in a loop split `t_count` ways:
   // the last threaded contact pass's own ranges (chunks_) when it split as
   // many ways, so that each thread's bodies stay in its core's cache from
@@ -488,6 +495,7 @@ class World {
   bool inertia_raised_ = false;
   bool initialized_ = false;
   bool plain_ = true;      // every body is one centred disc: shape i belongs to body i
+  Index prefetch_from_ = -1;  // bodies, set_prefetch_from()
   double dt_ = 0.0;        // s
   double dt_crit_ = 0.0;   // s
   double time_ = 0.0;      // s

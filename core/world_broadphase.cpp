@@ -37,6 +37,17 @@ constexpr std::size_t kQueryCostInLoopItems = 64;
 // first queries do not grow it (PairSet keeps its load <= 1/2 and doubles
 // past it).
 constexpr std::size_t kKeysPerProxyAtBuild = 4;
+// The skin's default, WorldSettings::skin_ratio = 0.2 of the smallest
+// radius (it was 0.1): a wider skin moves fewer proxies (each move is a
+// re-insertion and a query of the tree) and lists more pairs that do not
+// touch. On the benchmark (one thread, plain law, README.md "Cost against
+// size"): at 10^4 discs 0.2 moved 7,552 proxies in 4,000 steps against
+// 17,272 at 0.1, for 2.75 candidate pairs per disc against 2.65, at the
+// same speed (2.64e7 against 2.65e7 particle-steps/s; 0.3 was 1.5% slower,
+// 0.5 8%); at 10^6, where a move costs ten times more (~20 us: the tree
+// no longer fits the caches), 239 moves a step against 548 and the
+// broadphase 9.3 ns per disc and step against 13.4.
+//
 // The skin when the world has no shapes (nothing to take a radius from):
 // any positive length serves, no shape is ever tested against it.
 constexpr double kSkinRadiusWithoutShapes = 1e-3;  // m

@@ -13,6 +13,33 @@
 
 namespace sb {
 
+namespace {
+
+// Prefetch. The pairs are sorted by their first disc and the discs laid
+// out along a Morton curve, so the first disc's data stream through the
+// caches in order, but the second's are a jump ahead (the index gap |i - j|
+// of touching discs: median 4, 90th percentile 75, 5% above 256; README.md
+// "Cost against size"), and each of its eight arrays (position, velocity,
+// spin, radius, material, inverse mass, force, moment) is a cache miss
+// once the bodies outgrow the caches. From kPrefetchFromBodies discs the
+// plain-disc pass asks for the second disc's lines kPrefetchPairs pairs
+// ahead. Measured on the benchmark (one thread, plain law, README.md
+// "Cost against size"): at 10^6 discs the contact pass takes 34.5-35 ns per
+// disc and step against 44 without, at 10^5 2% less than without, and at
+// 10^4, where the bodies fit in the caches, 6% more (the prefetches' own
+// cost): hence the threshold. 16, 24 and 40 pairs ahead did the same; so
+// did nothing else tried (the first disc's lines 64-512 bodies ahead, or
+// only the four 16-byte arrays of the second: both slower).
+constexpr std::size_t kPrefetchFromBodies = 100000;
+constexpr std::size_t kPrefetchPairs = 24;
+
+}  // namespace
+
+bool World::prefetch_pays() const {
+  return prefetch_from_ >= 0 ? bodies_.pos.size() >= static_cast<std::size_t>(prefetch_from_)
+                             : bodies_.pos.size() >= kPrefetchFromBodies;
+}
+
 // Threads for a loop of `items` iterations (core/threads.h).
 int World::threads_for(std::size_t items) const { return sb::threads_for(items, settings_.threads); }
 
@@ -60,6 +87,7 @@ void World::contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx) {
   const int nt = threads_for(np);
   const bool record = ctx.record, work = ctx.track_work;
   const std::size_t nb = bodies_.pos.size(), nw = walls_.force.size();
+  const bool prefetch = plain_ && prefetch_pays();
   auto finish = [this, work](const ContactChunk& c) {
     if (work) {
       work_.add_contacts(c.work);
@@ -83,6 +111,7 @@ void World::contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx) {
     c.dissipation = ctx.dissipation ? &dissipation_ : nullptr;
     c.rows = ctx.implicit ? &rows_ : nullptr;
     c.want_elastic = ctx.elastic_now;
+    c.prefetch = prefetch;
     chunk_of(c);
     walls_of(c);
     finish(c);
@@ -136,6 +165,7 @@ void World::contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx) {
     c.dissipation = ctx.dissipation ? &thread_dissipation_[t] : nullptr;
     c.rows = ctx.implicit ? &thread_rows_[t] : nullptr;
     c.want_elastic = ctx.elastic_now;
+    c.prefetch = prefetch;
     chunk_of(c);
 #pragma omp barrier
     const auto own_span = static_cast<std::size_t>(c.own_hi - c.own_lo);
@@ -181,19 +211,24 @@ void World::contact_forces(const StepContext& ctx) {
       [&](const auto& table) {
         using Law = typename std::decay_t<decltype(table)>::LawType;
         auto& h = std::get<Histories<Law>>(hist_);
-        // Eight instantiations, sixteen for a law with a moment dashpot
-        // (with and without the implicit phase's rows: a loop that may push
-        // a row calls out of it, and keeps fewer values in registers for
-        // that even where it never does: 5% of the rolling-friction
-        // benchmark's step); one is picked per step.
+        // 24 instantiations of the loop (energy, records, threaded split,
+        // and plain discs, plain discs with the look-ahead, or clumps: a
+        // look-ahead tested at run time cost the 10^4-disc benchmark's
+        // contact pass 6% with no prefetch made), 48 for a law with a
+        // moment dashpot (with and without the implicit phase's rows: a
+        // loop that may push a row calls out of it, and keeps fewer values
+        // in registers for that even where it never does: 5% of the
+        // rolling-friction benchmark's step); one is picked per step.
         auto run = [&]<bool kWork, bool kRecord>() {
           auto chunk_of = [&](ContactChunk& c) {
             auto pass = [&]<bool kRows>() {
               auto split = [&]<bool kSplit>() {
-                if (plain_)
-                  particle_contacts<Law, true, kWork, kRecord, kRows, kSplit>(table, h.pp, c);
+                if (plain_ && c.prefetch)
+                  particle_contacts<Law, true, kWork, kRecord, kRows, kSplit, true>(table, h.pp, c);
+                else if (plain_)
+                  particle_contacts<Law, true, kWork, kRecord, kRows, kSplit, false>(table, h.pp, c);
                 else
-                  particle_contacts<Law, false, kWork, kRecord, kRows, kSplit>(table, h.pp, c);
+                  particle_contacts<Law, false, kWork, kRecord, kRows, kSplit, false>(table, h.pp, c);
               };
               if (c.spill)
                 split.template operator()<true>();
@@ -227,7 +262,7 @@ void World::contact_forces(const StepContext& ctx) {
       law_);
 }
 
-template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows, bool kSplit>
+template <class Law, bool kPlain, bool kWork, bool kRecord, bool kRows, bool kSplit, bool kPrefetch>
 void World::particle_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist,
                               ContactChunk& chunk) const {
   using History = typename Law::History;
@@ -280,8 +315,22 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
     if (acc_body >= 0) add(acc_body, acc_f, acc_m);
   };
 
+  // The pairs whose second disc is prefetched: [k_begin, prefetch_end).
+  static_assert(kPlain || !kPrefetch, "the look-ahead is the plain discs' (body = shape)");
+  [[maybe_unused]] const std::size_t prefetch_end = k_end - k_begin > kPrefetchPairs ? k_end - kPrefetchPairs : k_begin;
   for (std::size_t k = k_begin; k < k_end; ++k) {
     const Index a = pairs[k].a, b = pairs[k].b;
+    if (kPrefetch && k < prefetch_end) {
+      const auto q = static_cast<std::size_t>(pairs[k + kPrefetchPairs].b);
+      __builtin_prefetch(&spos[q]);
+      __builtin_prefetch(&vel[q]);
+      __builtin_prefetch(&om[q]);
+      __builtin_prefetch(&rad[q]);
+      __builtin_prefetch(&inv_m[q]);
+      __builtin_prefetch(&mat[q]);
+      __builtin_prefetch(&force[q], 1);
+      __builtin_prefetch(&moment[q], 1);
+    }
     const Vec2 d = spos[b] - spos[a];
     const double ra = rad[a], rb = rad[b], rs = ra + rb;
     const double d2 = d.squaredNorm();

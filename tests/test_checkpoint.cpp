@@ -281,6 +281,7 @@ TEST(Checkpoint, RestoredWorldSavesTheSameBytesAndUnstartedWorldsWork) {
 TEST(Checkpoint, SavingChangesNothingAndTheCopyFollowsTheTwin) {
   WorldSettings s;
   s.gravity = Vec2(0.0, -200.0);  // m/s^2: a pile in a few thousand steps
+  s.skin_ratio = 0.1;             // a thin skin: the settling pile keeps moving proxies after the save
   World a(s), twin(s);
   for (World* w : {&a, &twin}) {
     fill_discs(*w);

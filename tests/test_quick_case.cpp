@@ -27,7 +27,7 @@ using namespace sb::cases;
 
 namespace {
 
-constexpr const char* kQuickStateHash = "2af55f041e9ae9ff";
+constexpr const char* kQuickStateHash = "fd7f6fdf860a6618";
 
 }  // namespace
 

@@ -333,6 +333,34 @@ std::unique_ptr<World> pressed_grid(const WorldSettings& s) {
   return w;
 }
 
+// Prefetch (World::set_prefetch_from, world_contacts.cpp): the contact
+// pass that asks for the second disc's lines ahead gives the same motion,
+// bit for bit, as the one that does not, on one thread and on two (each
+// chunk's look-ahead stops kPrefetchPairs short of its end). The
+// benchmark's scenes below 10^5 discs never take that loop: this runs it.
+TEST(World, PrefetchingContactPassMovesTheDiscsAsThePlainOne) {
+  for (const int threads : {1, 2}) {
+    auto run = [&](Index prefetch_from) {
+      WorldSettings s;
+      s.threads = threads;
+      auto w = pressed_grid(s);
+      LinearLaw::Params p;
+      p.normal = {1e6, 0.1, 0.0, true};
+      p.tangential = {1e6, 0.0, 0.0, 0.5};
+      w->set_law(LawTable<LinearLaw>(1, p));
+      w->set_prefetch_from(prefetch_from);
+      w->run(20);
+      return w;
+    };
+    const auto plain = run(-1), ahead = run(0);  // 4,900 discs: below the threshold, and above 0
+    ASSERT_GT(plain->candidate_pairs(), 4096);
+    for (Index i = 0; i < plain->bodies().size(); ++i) {
+      EXPECT_EQ(ahead->bodies().pos[i], plain->bodies().pos[i]) << "body " << i << ", " << threads << " threads";
+      EXPECT_EQ(ahead->bodies().omega[i], plain->bodies().omega[i]) << "body " << i << ", " << threads << " threads";
+    }
+  }
+}
+
 // Threads and walls: with two threads each thread computes the wall
 // contacts of its own bodies (World::contact_pass). On pressed_grid, from
 // the same start, one step recorded:

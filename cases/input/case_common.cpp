@@ -24,7 +24,7 @@ WorldSettings read_world(CaseReader& r) {
   w.local_damping = r.number("world.local_damping", 0.0, Range::unit_open(), "PFC2D alpha");
   w.dt = r.number("world.dt", 0.0, Range::non_negative(), "s, 0 = automatic");
   w.dt_safety = r.number("world.dt_safety", 0.5, {0.0, 1.0, true, false}, "of the critical step");
-  w.skin_ratio = r.number("world.skin_ratio", 0.1, Range::positive(), "of the smallest radius");
+  w.skin_ratio = r.number("world.skin_ratio", 0.2, Range::positive(), "of the smallest radius");
   w.max_overlap_ratio = r.number("world.max_overlap_ratio", 0.5, Range::positive(), "of the smaller radius");
   // Off: dashpots the springs' step cannot carry shorten the step (the
   // explicit reference); on: the step stays the springs' and those bodies'
