@@ -44,7 +44,7 @@ constexpr std::size_t kKeysPerProxyAtBuild = 4;
 // size"): at 10^4 discs 0.2 moved 7,552 proxies in 4,000 steps against
 // 17,272 at 0.1, for 2.75 candidate pairs per disc against 2.65, at the
 // same speed (2.64e7 against 2.65e7 particle-steps/s; 0.3 was 1.5% slower,
-// 0.5 8%); at 10^6, where a move costs ten times more (~20 us: the tree
+// 0.5 8%); at 10^6, where a move costs eight times more (~17 us: the tree
 // no longer fits the caches), 239 moves a step against 548 and the
 // broadphase 9.3 ns per disc and step against 13.4.
 //
