@@ -27,9 +27,9 @@ namespace {
 // "Cost against size"): at 10^6 discs the contact pass takes 34.5-35 ns per
 // disc and step against 44 without, at 10^5 2% less than without, and at
 // 10^4, where the bodies fit in the caches, 6% more (the prefetches' own
-// cost): hence the threshold. 16, 24 and 40 pairs ahead did the same; so
-// did nothing else tried (the first disc's lines 64-512 bodies ahead, or
-// only the four 16-byte arrays of the second: both slower).
+// cost): hence the threshold. 16, 24 and 40 pairs ahead did the same;
+// the first disc's lines 64-512 bodies ahead, or only the second's four
+// 16-byte arrays, did less.
 constexpr std::size_t kPrefetchFromBodies = 100000;
 constexpr std::size_t kPrefetchPairs = 24;
 
