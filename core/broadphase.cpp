@@ -86,17 +86,6 @@ void Broadphase::move(Index proxy, const Aabb& tight) {
   cache_fat_box(proxy, id);
 }
 
-void Broadphase::rebuild() {
-  // The old tree goes first, so the peak memory is no more than the first
-  // build's (the node pool grows by doubling either way).
-  tree_ = std::make_unique<Tree>();
-  for (std::size_t h = 0; h < tree_id_.size(); ++h) {
-    if (tree_id_[h] < 0) continue;
-    const Box t = to_tree_outward(tight_[h]);
-    tree_id_[h] = tree_->tree.CreateProxy(to_b2(t.lx, t.ly, t.hx, t.hy), reinterpret_cast<void*>(static_cast<std::uintptr_t>(h)));
-  }
-}
-
 void Broadphase::remove(Index proxy) {
   const auto h = static_cast<std::size_t>(proxy);
   if (tree_id_[h] < 0) return;

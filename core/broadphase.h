@@ -52,14 +52,6 @@ class Broadphase {
 
   // Re-insert the proxy around its new tight box.
   void move(Index proxy, const Aabb& tight);
-  // Re-make the tree: every proxy in it inserted afresh into an empty
-  // tree, in handle order, around the tight box its fat box was made from.
-  // Every fat box stays the same to the bit (see tight_box), so every query
-  // answers as before; only the tree's shape and the nodes' places in
-  // memory change. (Moves free and re-take nodes anywhere in the node pool,
-  // so after many of them a query's path through the tree is a cache miss
-  // per node once the tree outgrows the caches.)
-  void rebuild();
   // Take the proxy out of the tree for good (its handle stays, inert: its
   // cached box is emptied so it overlaps nothing).
   void remove(Index proxy);

@@ -23,7 +23,6 @@ struct StepProfile {
   std::int64_t proxies_moved = 0;  // broadphase re-insertions
   std::int64_t pairs_added = 0;
   std::int64_t compactions = 0;
-  std::int64_t tree_rebuilds = 0;   // Broadphase::rebuild calls
   std::int64_t dashpot_iterations = 0;  // conjugate-gradient iterations of implicit_dashpots
   std::int64_t dashpot_rows = 0;        // implicit moment dashpots, summed over steps
   std::int64_t dashpot_rows_held = 0;   // ... of them held at their cap

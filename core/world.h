@@ -430,7 +430,6 @@ class World {
   std::vector<Index> shape_proxy_, wall_proxy_;
   std::vector<Index> proxy_owner_;  // handle -> shape index, or -(wall + 1)
   std::vector<Index> moved_;        // handles re-inserted this step
-  std::size_t moved_since_tree_built_ = 0;  // re-insertions since the tree was last built or rebuilt
   std::vector<Index> query_buf_;
   std::vector<Pair> pp_, pw_;
   std::size_t pp_sorted_ = 0, pw_sorted_ = 0;  // the lists' fronts in memory order (compact_pairs)

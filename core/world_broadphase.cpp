@@ -37,17 +37,6 @@ constexpr std::size_t kQueryCostInLoopItems = 64;
 // first queries do not grow it (PairSet keeps its load <= 1/2 and doubles
 // past it).
 constexpr std::size_t kKeysPerProxyAtBuild = 4;
-// The tree is re-made (Broadphase::rebuild, in handle order, which for a
-// generated sample is the discs' Morton order, cases/specimens) once the
-// proxies moved since it was built number this fraction of all proxies.
-// Re-insertions in the order the moves come make a worse tree, spread
-// over the node pool: for 10^6 boxes on a grid, Box2D's perimeter-sum
-// ratio 8,030 inserted at random against 4,829 in Morton order, and a
-// query far from the last one 13.5 us against 4.2 (10^5: 4.0 against 1.6).
-// A rebuild costs about one insertion per proxy, so a quarter of the
-// proxies' moves pays for it. The answers (fat boxes, overlaps) stay the
-// same to the bit, so the run's results do not depend on it.
-constexpr double kTreeRebuildAfterMovesPerProxy = 0.25;
 // The skin's default, WorldSettings::skin_ratio = 0.2 of the smallest
 // radius (it was 0.1): a wider skin moves fewer proxies (each move is a
 // re-insertion and a query of the tree) and lists more pairs that do not
@@ -126,7 +115,6 @@ void World::build_broadphase(double skin) {
   w.wall_proxy_.clear();
   w.proxy_owner_.clear();
   w.moved_.clear();
-  w.moved_since_tree_built_ = 0;
   for (Index s = 0; s < w.shapes_.size(); ++s) {
     w.shape_proxy_.push_back(w.bp_->add(w.shape_box(s), w.bp_->size()));
     w.proxy_owner_.push_back(s);
@@ -151,7 +139,6 @@ void World::build_broadphase(double skin) {
 void World::restore_broadphase(double skin, const Vec2& origin, const std::vector<Vec2>& lo, const std::vector<Vec2>& hi,
                                const std::vector<std::uint8_t>& in_tree) {
   bp_ = std::make_unique<Broadphase>(skin, origin);
-  moved_since_tree_built_ = 0;
   for (std::size_t h = 0; h < lo.size(); ++h) {
     bp_->add({lo[h], hi[h]}, static_cast<Index>(h));
     if (!in_tree[h]) bp_->remove(static_cast<Index>(h));
@@ -268,12 +255,6 @@ void World::update_broadphase() {
     }
   }
   profile_.proxies_moved += static_cast<std::int64_t>(moved_.size());
-  moved_since_tree_built_ += moved_.size();
-  if (static_cast<double>(moved_since_tree_built_) > kTreeRebuildAfterMovesPerProxy * static_cast<double>(bp_->size())) {
-    bp_->rebuild();
-    moved_since_tree_built_ = 0;
-    ++profile_.tree_rebuilds;
-  }
   // Each moved proxy's overlaps, in handle order, not the tree's: the
   // tree's shape depends on its history, which a checkpoint does not keep
   // (World::save); the order of the pair list sets the round-off of the

@@ -60,65 +60,9 @@ TEST(Broadphase, QueryMatchesBruteForceFatOverlaps) {
   }
 }
 
-// A rebuilt tree (Broadphase::rebuild) holds every proxy with the same fat
-// box, to the bit, and answers every query as brute force over those boxes
-// does; moves after it go on as before. Many random moves first, and one
-// proxy taken out, which must stay out.
-TEST(Broadphase, RebuildKeepsEveryFatBoxAndQuery) {
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const int n = 500;
-  Broadphase bp(0.002, Vec2(-0.1, -0.1));
-  std::vector<Aabb> tight;
-  for (int i = 0; i < n; ++i) {
-    const Vec2 c(u(rng) * 0.3, u(rng) * 0.3);
-    const double r = 0.004 + 0.006 * u(rng);
-    tight.push_back({c - Vec2(r, r), c + Vec2(r, r)});
-    bp.add(tight.back(), 1000 + i);  // user ids apart from the handles
-  }
-  auto jitter = [&]() {
-    for (int i = 0; i < n; ++i) {
-      if (!bp.in_tree(i)) continue;
-      const Vec2 d((u(rng) - 0.5) * 0.006, (u(rng) - 0.5) * 0.006);
-      tight[i].lo += d;
-      tight[i].hi += d;
-      if (bp.left_fat_box(i, tight[i])) bp.move(i, tight[i]);
-    }
-  };
-  auto expect_queries_brute_force = [&](const char* when) {
-    for (int i = 0; i < n; ++i) {
-      if (!bp.in_tree(i)) continue;
-      std::vector<Index> got;
-      bp.query(i, got);
-      std::sort(got.begin(), got.end());
-      std::vector<Index> want;
-      for (int j = 0; j < n; ++j)
-        if (bp.in_tree(j) && bp.fat_overlap(i, j)) want.push_back(1000 + j);
-      ASSERT_EQ(got, want) << when << ", proxy " << i;
-    }
-  };
-  for (int round = 0; round < 10; ++round) jitter();
-  bp.remove(17);
-  std::vector<Aabb> before;
-  for (int i = 0; i < n; ++i)
-    if (bp.in_tree(i)) before.push_back(bp.fat_box(i));
-  bp.rebuild();
-  std::size_t k = 0;
-  for (int i = 0; i < n; ++i) {
-    if (!bp.in_tree(i)) continue;
-    const Aabb f = bp.fat_box(i);
-    const Aabb& b = before[k++];
-    ASSERT_TRUE(f.lo == b.lo && f.hi == b.hi) << "proxy " << i << "'s fat box changed";
-  }
-  EXPECT_FALSE(bp.in_tree(17));
-  expect_queries_brute_force("after the rebuild");
-  for (int round = 0; round < 5; ++round) jitter();
-  expect_queries_brute_force("after moves since");
-}
-
 // Random polydisperse discs and a few walls, jittered by hand many times:
-// after every move (and every rebuild of the tree they bring) the contacts
-// the world evaluates are exactly the overlapping pairs of an O(N^2) search. At `threads` threads; with two,
+// after every move the contacts the world evaluates are exactly the
+// overlapping pairs of an O(N^2) search. At `threads` threads; with two,
 // a round's queries (most of the 300 proxies move, far above the few
 // dozen at which they are split, world_broadphase.cpp) run on both.
 static void expect_contacts_equal_brute_force_after_many_moves(int threads) {
@@ -170,7 +114,6 @@ static void expect_contacts_equal_brute_force_after_many_moves(int threads) {
     ASSERT_EQ(got, want) << "round " << round;
   }
   EXPECT_GT(w.profile().proxies_moved, 60 * 64);  // rounds x the moves at which the queries are split
-  EXPECT_GT(w.profile().tree_rebuilds, 0);        // and the tree was re-made between them
 }
 
 TEST(Broadphase, WorldContactsEqualBruteForceAfterManyMoves) { expect_contacts_equal_brute_force_after_many_moves(1); }

@@ -256,8 +256,8 @@ nlohmann::json run_bench_law(const BenchOptions& o) {
   j["profile_s"] = {{"update_broadphase", p.update_broadphase}, {"contact_forces", p.contact_forces},
                     {"integrate", p.integrate},                 {"update_shapes", p.update_shapes},
                     {"boundary_control", p.boundary_control},   {"proxies_moved", p.proxies_moved},
-                    {"compactions", p.compactions},             {"tree_rebuilds", p.tree_rebuilds},
-                    {"implicit_dashpots", p.implicit_dashpots}, {"dashpot_iterations", p.dashpot_iterations}};
+                    {"compactions", p.compactions},             {"implicit_dashpots", p.implicit_dashpots},
+                    {"dashpot_iterations", p.dashpot_iterations}};
   return j;
 }
 
