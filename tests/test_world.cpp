@@ -494,6 +494,56 @@ TEST(World, ThreadedImplicitDashpotRowsReachTheirRecords) {
 
 // Energy created from nothing is caught when the ledger is on: here a
 // controller keeps speeding up a free disc (work no force did).
+// The critical-step estimate (world_time_step.cpp) of a hand-built scene.
+// A 70 x 70 square array of equal discs (4,900 bodies, ~19,000 candidate
+// pairs: 9,660 touching, the diagonals listed but apart; enough for the
+// threaded loops) overlapping by delta. One disc near the end (body 4,795),
+// of a material whose contacts with the others are 4 k stiff, has 4
+// contacts of K_r = 16 k l^2 with the lever l = r - delta / 2, so its
+// rotation bounds the step: sqrt(I / K_r) = (r / l) sqrt(m / (32 k)). Its
+// neighbours have 7 k l^2, the others 4 k r^2 (the stiff contact they
+// could make), and each translation 4 k or more against m. The outer ring
+// and the stiff disc's neighbours are held (the step that lists the pairs
+// would push them out, and the levers of the discs they touch with them).
+// On one thread and on two (the step before the estimate threaded).
+TEST(World, CriticalStepOfASquareArrayIsItsStiffestDiscsRotation) {
+  constexpr int n = 70;
+  constexpr double r = 1e-3, delta = 1e-6, k = 1e6, density = 2600.0;  // m, m, N/m, kg/m^3
+  auto estimate = [&](int threads) {
+    WorldSettings s;
+    s.threads = threads;
+    World w(s);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const bool stiff_disc = i == n - 2 && j == n / 2;
+        const bool outer = i == 0 || j == 0 || i == n - 1 || j == n - 1;
+        const bool held = outer || std::abs(i - (n - 2)) + std::abs(j - n / 2) == 1;
+        DiscDef d;
+        d.radius = r;
+        d.density = density;
+        d.position = Vec2(i * (2.0 * r - delta), j * (2.0 * r - delta));
+        d.fixed = held ? kDofAll : kDofNone;
+        d.material = stiff_disc ? 1 : 0;
+        w.add_disc(d);
+      }
+    LinearLaw::Params p, stiff;
+    p.normal = {k, 0.0, 0.0, true};
+    p.tangential = {k, 0.0, 0.0, 0.5};
+    stiff.normal = {4.0 * k, 0.0, 0.0, true};
+    stiff.tangential = {4.0 * k, 0.0, 0.0, 0.5};
+    LawTable<LinearLaw> table(2, p);
+    table.set(0, 1, stiff);
+    w.set_law(table);
+    w.step();  // lists the pairs
+    EXPECT_GT(w.candidate_pairs(), 4096);
+    return w.estimate_critical_dt();
+  };
+  const double m = disc_mass(r, density, 1.0), l = r - 0.5 * delta;
+  const double expected = (r / l) * std::sqrt(m / (32.0 * k));  // s
+  EXPECT_NEAR(estimate(1), expected, 1e-12 * expected);
+  EXPECT_NEAR(estimate(2), expected, 1e-12 * expected);
+}
+
 TEST(World, KineticEnergyWithoutInputStopsTheRun) {
   World w;
   DiscDef d;
