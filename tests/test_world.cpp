@@ -492,8 +492,6 @@ TEST(World, ThreadedImplicitDashpotRowsReachTheirRecords) {
   }
 }
 
-// Energy created from nothing is caught when the ledger is on: here a
-// controller keeps speeding up a free disc (work no force did).
 // The critical-step estimate (world_time_step.cpp) of a hand-built scene.
 // A 70 x 70 square array of equal discs (4,900 bodies, ~19,000 candidate
 // pairs: 9,660 touching, the diagonals listed but apart; enough for the
@@ -538,12 +536,14 @@ TEST(World, CriticalStepOfASquareArrayIsItsStiffestDiscsRotation) {
     EXPECT_GT(w.candidate_pairs(), 4096);
     return w.estimate_critical_dt();
   };
-  const double m = disc_mass(r, density, 1.0), l = r - 0.5 * delta;
+  const double m = disc_mass(r, density, WorldSettings{}.thickness), l = r - 0.5 * delta;
   const double expected = (r / l) * std::sqrt(m / (32.0 * k));  // s
   EXPECT_NEAR(estimate(1), expected, 1e-12 * expected);
   EXPECT_NEAR(estimate(2), expected, 1e-12 * expected);
 }
 
+// Energy created from nothing is caught when the ledger is on: here a
+// controller keeps speeding up a free disc (work no force did).
 TEST(World, KineticEnergyWithoutInputStopsTheRun) {
   World w;
   DiscDef d;
