@@ -60,8 +60,8 @@ struct PrevForces {
   double reaction_m = 0.0;  // N m
 };
 
-// The integrator's sums over its bodies (one range, or one per thread,
-// combined in thread order).
+// The integrator's sums over its bodies (one range, or one per range of
+// World::body_ranges, combined in range order).
 struct IntegrateWork {
   double kinetic = 0.0;   // J, K_n
   double damp = 0.0;      // J, local damping

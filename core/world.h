@@ -54,7 +54,7 @@
 //   - the hooks (load hook, controller, observers): whatever they do; and
 //     an error's message.
 // Buffers refilled every step or every dt_interval steps (the loads, the
-// per-thread force buffers, the integrator's partial sums, the walls'
+// per-chunk wall sums, the integrator's partial sums, the walls'
 // previous force and velocity, the time-step estimate's per-body sums, the
 // exclusion set rebuilt when a bond breaks) are assigned in place:
 // vector::assign and copy assignment reuse storage that is large enough.
@@ -63,6 +63,7 @@
 #include "core/bodies.h"
 #include "core/bonds.h"
 #include "core/broadphase.h"
+#include "core/chunk_queue.h"
 #include "core/contact_law.h"
 #include "core/laws.h"
 #include "core/pair_set.h"
@@ -340,8 +341,9 @@ class World {
   void compact_pairs();
   StepContext begin_step();
   void contact_forces(const StepContext& ctx);
-  // A force and moment on a body outside the thread's own range, added
-  // by its owner after the threaded pass (World::contact_pass).
+  // A force and moment on a body outside the chunk's own range, added
+  // after the threaded pass by the thread that ran the body's chunk
+  // (World::contact_pass).
   struct SpilledLoad {
     Index body;
     double moment;  // N m
@@ -352,7 +354,7 @@ class World {
   // `spill` is set (a threaded pass), through `spill` for the others.
   // The wall pairs of the same pass: all of them, or (threaded) those of
   // the bodies [own_lo, own_hi), their loads on the walls summed into
-  // wall_force and wall_stiffness.
+  // wall_force and wall_stiffness (World::wall_contacts).
   struct ContactChunk {
     std::size_t k0 = 0, k1 = 0;
     Vec2* force = nullptr;
@@ -387,13 +389,25 @@ class World {
   void contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx);
   int threads_for(std::size_t items) const;  // the setting, or one for a short loop (core/threads.h)
   bool prefetch_pays() const;                // enough bodies to prefetch (set_prefetch_from)
-  // Thread t's bodies [first, second) of n, in a loop split `t_count` ways:
-  // the last threaded contact pass's own ranges (chunks_) when it split as
-  // many ways, so that each thread's bodies stay in its core's cache from
-  // phase to phase; else n t / t_count.
-  std::pair<std::size_t, std::size_t> body_range(std::size_t t, std::size_t t_count) const;
-  template <class Law, bool kWork, bool kRecord>
-  void wall_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist, ContactChunk& chunk);
+  // The bodies of a threaded loop after the contact pass, as ranges and
+  // the thread of each: the last threaded contact pass's chunks and the
+  // threads that ran them, when that pass ran on `t_count` threads and its
+  // chunks cover the n bodies (so each thread's bodies stay in its core's
+  // cache from phase to phase); else [n t / t_count, n (t + 1) / t_count)
+  // on thread t. A loop keeps its sums per range and adds them in range
+  // order.
+  struct BodyRange {
+    std::size_t lo = 0, hi = 0;  // the bodies [lo, hi)
+    std::size_t thread = 0;
+  };
+  const std::vector<BodyRange>& body_ranges(std::size_t t_count);
+  static std::size_t contact_chunks(std::size_t pairs);  // a threaded contact pass's chunks (world_contacts.cpp)
+  // The wall pairs: all of them into chunks[0], or (kSplit, a threaded
+  // pass) those of the bodies of the chunks that ran on `thread`, each into
+  // its body's chunk (body_chunk_).
+  template <class Law, bool kWork, bool kRecord, bool kSplit>
+  void wall_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist, ContactChunk* chunks,
+                     std::size_t thread);
   void bond_forces(const StepContext& ctx);
   void apply_loads();
   void implicit_dashpots(const StepContext& ctx);
@@ -457,15 +471,23 @@ class World {
   Loads loads_;
   std::vector<ContactDissipation> dissipation_;
   WorkTracker work_;
-  // Per-thread buffers of the threaded loops (empty with one thread).
-  std::vector<std::vector<SpilledLoad>> thread_spill_;
-  std::vector<std::vector<std::size_t>> thread_moved_;  // update_broadphase: shapes that left their fat boxes
+  // The threaded loops' buffers (empty with one thread), per chunk of the
+  // contact pass (World::contact_pass) or per thread.
+  std::vector<SpilledLoad> chunk_spill_;                   // chunk c's from 2 k0 + c: two per pair
+  std::vector<std::uint16_t> body_chunk_;                  // per body: the chunk that owns it in the pass
+  std::vector<std::vector<ContactRecord>> chunk_records_;
+  std::vector<std::vector<DashpotRow>> chunk_rows_;
+  std::vector<std::vector<ContactDissipation>> chunk_dissipation_;
+  std::vector<Vec2> chunk_wall_force_;                     // N, per chunk and wall (c nw + w)
+  std::vector<double> chunk_wall_stiffness_;               // N/m, per chunk and wall
+  std::vector<ContactChunk> chunks_;
+  std::vector<BodyRange> contact_ranges_, split_ranges_;  // body_ranges: the pass's chunks, or an even split
+  std::vector<BodyRange> scan_ranges_;                     // update_broadphase: its shapes' ranges and threads
+  std::size_t contact_threads_ = 0;                        // the threads of the last threaded contact pass
+  ChunkQueue chunk_queue_;
+  std::vector<std::vector<std::size_t>> range_moved_;     // update_broadphase: shapes that left their fat boxes
   std::vector<std::vector<Index>> thread_found_;          // update_broadphase: the moved proxies' overlaps
   std::vector<std::vector<std::size_t>> thread_found_end_;  // where each moved proxy's overlaps end in thread_found_
-  std::vector<std::vector<ContactRecord>> thread_records_;
-  std::vector<std::vector<DashpotRow>> thread_rows_;
-  std::vector<std::vector<Vec2>> thread_wall_force_;       // N, per wall
-  std::vector<std::vector<double>> thread_wall_stiffness_;  // N/m, per wall
   // The implicit moment dashpots of the step (implicit_dashpots) and the
   // solver's vectors, per body (storage reused from step to step).
   std::vector<DashpotRow> rows_;
@@ -478,8 +500,6 @@ class World {
     std::vector<Index> ra, rb;
     std::vector<double> rc;  // N m s/rad
   } dash_;
-  std::vector<std::vector<ContactDissipation>> thread_dissipation_;
-  std::vector<ContactChunk> chunks_;
   std::vector<IntegratePartial> integrate_parts_;
   // The time-step estimate's per-body sums (estimate_critical_dt), kept to
   // reuse their storage.

@@ -222,25 +222,33 @@ void World::update_broadphase() {
       }
     }
   } else {
-    // The test (a read of the cached fat boxes) on every shape in one
-    // range per thread, the few moves after it in shape order: the same
-    // moves in the same order as on one thread.
+    // The test (a read of the cached fat boxes) on every shape in ranges
+    // run on the threads, the few moves after it in range order, which is
+    // shape order: the same moves in the same order as on one thread. A
+    // plain disc's shape is its body: the ranges are the bodies' of the
+    // contact pass (body_ranges), each on the thread that moved them.
     const auto t_count = static_cast<std::size_t>(nt);
-    thread_moved_.resize(t_count);
+    if (plain_ && ns == bodies_.pos.size()) {
+      scan_ranges_ = body_ranges(t_count);
+    } else {
+      scan_ranges_.resize(t_count);
+      for (std::size_t t = 0; t < t_count; ++t) scan_ranges_[t] = {ns * t / t_count, ns * (t + 1) / t_count, t};
+    }
+    range_moved_.resize(scan_ranges_.size());
 #pragma omp parallel num_threads(nt)
     {
       const std::size_t t = thread_index();
-      std::vector<std::size_t>& mine = thread_moved_[t];
-      mine.clear();
-      // A plain disc's shape is its body: the thread's bodies (body_range).
-      const auto [s0, s1] = plain_ && ns == bodies_.pos.size() ? body_range(t, t_count)
-                                                                : std::pair{ns * t / t_count, ns * (t + 1) / t_count};
-      for (std::size_t s = s0; s < s1; ++s)
-        if (bp_->left_fat_box(proxy[s], box_of(s))) [[unlikely]]
-          mine.push_back(s);
+      for (std::size_t i = 0; i < scan_ranges_.size(); ++i) {
+        if (scan_ranges_[i].thread != t) continue;
+        std::vector<std::size_t>& mine = range_moved_[i];
+        mine.clear();
+        for (std::size_t s = scan_ranges_[i].lo; s < scan_ranges_[i].hi; ++s)
+          if (bp_->left_fat_box(proxy[s], box_of(s))) [[unlikely]]
+            mine.push_back(s);
+      }
     }
-    for (const std::vector<std::size_t>& mine : thread_moved_)
-      for (std::size_t s : mine) {
+    for (std::size_t i = 0; i < scan_ranges_.size(); ++i)
+      for (std::size_t s : range_moved_[i]) {
         bp_->move(proxy[s], box_of(s));
         moved_.push_back(proxy[s]);
       }

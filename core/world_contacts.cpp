@@ -33,6 +33,12 @@ namespace {
 constexpr std::size_t kPrefetchFromBodies = 100000;
 constexpr std::size_t kPrefetchPairs = 24;
 
+// The threaded pass's chunks (World::contact_chunks): ~this many pairs
+// each, and at most this many (body_chunk_ holds a chunk's number in 16
+// bits).
+constexpr std::size_t kPairsPerChunk = 2048;
+constexpr std::size_t kMaxChunks = 256;
+
 }  // namespace
 
 bool World::prefetch_pays() const {
@@ -43,44 +49,65 @@ bool World::prefetch_pays() const {
 // Threads for a loop of `items` iterations (core/threads.h).
 int World::threads_for(std::size_t items) const { return sb::threads_for(items, settings_.threads); }
 
-std::pair<std::size_t, std::size_t> World::body_range(std::size_t t, std::size_t t_count) const {
+const std::vector<World::BodyRange>& World::body_ranges(std::size_t t_count) {
   const std::size_t n = bodies_.pos.size();
-  if (chunks_.size() == t_count && static_cast<std::size_t>(chunks_.back().own_hi) == n)
-    return {static_cast<std::size_t>(chunks_[t].own_lo), static_cast<std::size_t>(chunks_[t].own_hi)};
-  return {n * t / t_count, n * (t + 1) / t_count};
+  if (contact_threads_ == t_count && !contact_ranges_.empty() && contact_ranges_.back().hi == n) return contact_ranges_;
+  split_ranges_.resize(t_count);
+  for (std::size_t t = 0; t < t_count; ++t) split_ranges_[t] = {n * t / t_count, n * (t + 1) / t_count, t};
+  return split_ranges_;
 }
 
-// The particle pairs in one chunk, or in one chunk per thread, then the
-// wall pairs. The pass starts the bodies' force and moment sums from zero.
+// The chunks of a threaded pass over `pairs` particle pairs: a number set
+// by the pairs alone, not by the threads, so that every thread count from
+// two on sums the same loads in the same order; a multiple of four, so
+// that two or four threads of equal speed get equal shares and none takes
+// over another's chunks. The 10^4-disc benchmark's 27,200 pairs make 12
+// chunks of ~25 us each (its one-thread pass takes ~290 us on this
+// machine): a faster thread takes over a twelfth of the pass at a time.
+// More chunks spill more (every chunk's edge spills: ~850 loads a step
+// there with 12).
+std::size_t World::contact_chunks(std::size_t pairs) {
+  return std::clamp<std::size_t>(pairs / kPairsPerChunk / 4 * 4, 2, kMaxChunks);
+}
+
+// The particle pairs in one chunk, or (threaded) in contact_chunks(np)
+// chunks, then the wall pairs. The pass starts the bodies' force and
+// moment sums from zero.
 //
-// Threaded, thread t owns the bodies [R_t, R_t+1): it zeroes their sums
-// and adds to them directly; a load on a body outside its range goes to
-// its spill list. R_t is the body of the first pair of thread t's chunk:
-// the pairs are sorted by their first shape (compact_pairs) and the shapes
-// by place (a sample's discs are laid out along a Morton curve), so most
-// pairs have both bodies in their thread's range and few spill (any
-// partition is correct; this one only makes spills rare). After a barrier
-// each thread adds the spills on its own bodies (every thread's list, in
-// thread order), then computes the wall contacts of its own bodies (in
-// pair order) into its own sums of the walls' loads, added after the pass
-// in thread order. A body's loads are summed in its owner's pair order,
-// then the spills on it in thread order, then its wall pairs in pair
-// order (on one thread: its particle pairs, then its wall pairs). A run
-// is repeatable for a given thread count; between counts the sums differ
-// in round-off, and the records come in another order.
+// Threaded, chunk c owns the bodies [R_c, R_c+1): whichever thread runs
+// it zeroes their sums and adds to them directly; a load on a body
+// outside the range goes to the chunk's spill list. R_c is the body of
+// chunk c's first pair: the pairs are sorted by their first shape
+// (compact_pairs) and the shapes by place (a sample's discs are laid out
+// along a Morton curve), so most pairs have both bodies in their chunk's
+// range and few spill (any partition is correct; this one only makes
+// spills rare). The threads take the chunks from a ChunkQueue (each its
+// own share first, then what is left of the others': the two vCPUs of
+// this machine often run at unequal speeds, README.md "Threads"). After a
+// barrier each thread adds the spills on the bodies of the chunks it ran
+// (every chunk's list, in chunk order), then computes the wall contacts
+// of those chunks' bodies (in pair order) into each chunk's sums of the
+// walls' loads, added after the pass in chunk order, as are the chunks'
+// records, rows and dissipation. A body's loads are summed in its chunk's
+// pair order, then the spills on it in chunk order, then its wall pairs in
+// pair order (on one thread: its particle pairs, then its wall pairs).
+// None of that depends on which thread ran a chunk, nor on the number of
+// threads: a run is repeatable, and the same for any thread count from
+// two on; against one thread the sums differ in round-off, and the
+// records come in another order.
 //
-// Why the owners, not the calling thread, add the spills and the wall
-// contacts: the integration that follows runs each body on its owner
-// (body_range), and a body whose force line another core wrote last is
-// fetched from that core's cache. With the wall contacts and the spills on
-// the calling thread (~500 of the benchmark's 10^4 bodies per step), the
-// second thread integrated its half 1.6 times slower than the first (9.8
-// against 6.0 ns per body, README.md "Threads").
+// Why the thread that ran a chunk, not the calling thread, adds its spills
+// and wall contacts: the integration that follows runs each body on that
+// thread (body_ranges), and a body whose force line another core wrote
+// last is fetched from that core's cache. With the wall contacts and the
+// spills on the calling thread (~500 of the benchmark's 10^4 bodies per
+// step), the second thread integrated its half 1.6 times slower than the
+// first (9.8 against 6.0 ns per body, README.md "Threads").
 //
-// Nothing is allocated after the first threaded steps: the per-thread
-// lists keep their storage. (The pass used to sum into a full force and
-// moment buffer per thread, zeroed every step and reduced after: three
-// more sweeps over every body, which ate the second thread's gain.)
+// Nothing is allocated after the first threaded steps: the lists keep
+// their storage. (The pass used to sum into a full force and moment
+// buffer per thread, zeroed every step and reduced after: three more
+// sweeps over every body, which ate the second thread's gain.)
 template <class F, class G>
 void World::contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx) {
   const std::size_t np = pp_.size();
@@ -113,86 +140,95 @@ void World::contact_pass(F&& chunk_of, G&& walls_of, const StepContext& ctx) {
     c.want_elastic = ctx.elastic_now;
     c.prefetch = prefetch;
     chunk_of(c);
-    walls_of(c);
+    walls_of(&c, 0, false);
     finish(c);
     return;
   }
   const auto t_count = static_cast<std::size_t>(nt);
-  thread_spill_.resize(t_count);
-  thread_records_.resize(t_count);
-  thread_dissipation_.resize(t_count);
-  thread_rows_.resize(t_count);
-  thread_wall_force_.resize(t_count);
-  thread_wall_stiffness_.resize(t_count);
-  chunks_.assign(t_count, ContactChunk{});
+  const std::size_t n_chunks = contact_chunks(np);
+  chunks_.assign(n_chunks, ContactChunk{});
+  contact_ranges_.resize(n_chunks);
+  contact_threads_ = t_count;
+  chunk_records_.resize(n_chunks);
+  chunk_dissipation_.resize(n_chunks);
+  chunk_rows_.resize(n_chunks);
+  chunk_wall_force_.assign(n_chunks * nw, Vec2(0.0, 0.0));
+  chunk_wall_stiffness_.assign(n_chunks * nw, 0.0);
+  // Room for the most a chunk can spill, two loads a pair, so that the
+  // loop never checks: a list grown in the loop (push_back) made the
+  // threaded pass 18% slower (README.md "Threads"), for ~170 bytes per
+  // disc saved at 10^5.
+  if (chunk_spill_.size() < 2 * np + n_chunks) chunk_spill_.resize(2 * np + n_chunks);
+  body_chunk_.resize(nb);
   Index lo = 0;
-  for (std::size_t t = 0; t < t_count; ++t) {
-    ContactChunk& c = chunks_[t];
-    c.k0 = np * t / t_count;
-    c.k1 = np * (t + 1) / t_count;
+  for (std::size_t i = 0; i < n_chunks; ++i) {
+    ContactChunk& c = chunks_[i];
+    c.k0 = np * i / n_chunks;
+    c.k1 = np * (i + 1) / n_chunks;
     c.own_lo = lo;
-    if (t + 1 < t_count) {
+    if (i + 1 < n_chunks) {
       const Index first = pp_[c.k1].a;  // the next chunk's first pair
       lo = std::clamp(plain_ ? first : shapes_.body[static_cast<std::size_t>(first)], lo, static_cast<Index>(nb));
     } else {
       lo = static_cast<Index>(nb);
     }
     c.own_hi = lo;
+    c.force = bodies_.force.data();
+    c.moment = bodies_.moment.data();
+    c.spill = chunk_spill_.data() + 2 * c.k0 + i;
+    c.wall_force = chunk_wall_force_.data() + i * nw;
+    c.wall_stiffness = chunk_wall_stiffness_.data() + i * nw;
+    c.records = record ? &chunk_records_[i] : nullptr;
+    c.dissipation = ctx.dissipation ? &chunk_dissipation_[i] : nullptr;
+    c.rows = ctx.implicit ? &chunk_rows_[i] : nullptr;
+    c.want_elastic = ctx.elastic_now;
+    c.prefetch = prefetch;
+    contact_ranges_[i] = {static_cast<std::size_t>(c.own_lo), static_cast<std::size_t>(c.own_hi), 0};
   }
+  chunk_queue_.reset(n_chunks, t_count);
 #pragma omp parallel num_threads(nt)
   {
     const std::size_t t = thread_index();
-    ContactChunk& c = chunks_[t];
-    std::fill(bodies_.force.begin() + c.own_lo, bodies_.force.begin() + c.own_hi, Vec2(0.0, 0.0));
-    std::fill(bodies_.moment.begin() + c.own_lo, bodies_.moment.begin() + c.own_hi, 0.0);
-    // Room for the most a chunk can spill, two loads a pair, so that the
-    // loop never checks: a list grown in the loop (push_back) made the
-    // threaded pass 18% slower (README.md "Threads"), for ~170 bytes per
-    // disc saved at 10^5.
-    std::vector<SpilledLoad>& spill = thread_spill_[t];
-    if (spill.size() < 2 * (c.k1 - c.k0) + 1) spill.resize(2 * (c.k1 - c.k0) + 1);
-    thread_records_[t].clear();
-    thread_dissipation_[t].clear();
-    thread_rows_[t].clear();
-    thread_wall_force_[t].assign(nw, Vec2(0.0, 0.0));
-    thread_wall_stiffness_[t].assign(nw, 0.0);
-    c.force = bodies_.force.data();
-    c.moment = bodies_.moment.data();
-    c.spill = spill.data();
-    c.wall_force = thread_wall_force_[t].data();
-    c.wall_stiffness = thread_wall_stiffness_[t].data();
-    c.records = record ? &thread_records_[t] : nullptr;
-    c.dissipation = ctx.dissipation ? &thread_dissipation_[t] : nullptr;
-    c.rows = ctx.implicit ? &thread_rows_[t] : nullptr;
-    c.want_elastic = ctx.elastic_now;
-    c.prefetch = prefetch;
-    chunk_of(c);
+    for (std::ptrdiff_t i = chunk_queue_.take(t); i >= 0; i = chunk_queue_.take(t)) {
+      const auto ci = static_cast<std::size_t>(i);
+      ContactChunk& c = chunks_[ci];
+      contact_ranges_[ci].thread = t;
+      std::fill(bodies_.force.begin() + c.own_lo, bodies_.force.begin() + c.own_hi, Vec2(0.0, 0.0));
+      std::fill(bodies_.moment.begin() + c.own_lo, bodies_.moment.begin() + c.own_hi, 0.0);
+      std::fill(body_chunk_.begin() + c.own_lo, body_chunk_.begin() + c.own_hi, static_cast<std::uint16_t>(ci));
+      if (c.records) c.records->clear();
+      if (c.dissipation) c.dissipation->clear();
+      if (c.rows) c.rows->clear();
+      chunk_of(c);
+    }
 #pragma omp barrier
-    const auto own_span = static_cast<std::size_t>(c.own_hi - c.own_lo);
     for (const ContactChunk& from : chunks_)
       for (std::size_t i = 0; i < from.spilled; ++i) {
         const SpilledLoad& l = from.spill[i];
-        if (static_cast<std::size_t>(l.body - c.own_lo) >= own_span) continue;
-        bodies_.force[static_cast<std::size_t>(l.body)] += l.force;
-        bodies_.moment[static_cast<std::size_t>(l.body)] += l.moment;
+        const auto b = static_cast<std::size_t>(l.body);
+        if (contact_ranges_[body_chunk_[b]].thread != t) continue;  // another thread's body
+        bodies_.force[b] += l.force;
+        bodies_.moment[b] += l.moment;
       }
-    walls_of(c);
+    walls_of(chunks_.data(), t, true);
   }
-  for (std::size_t t = 0; t < t_count; ++t) {
-    const ContactChunk& c = chunks_[t];
+  for (std::size_t i = 0; i < n_chunks; ++i) {
+    const ContactChunk& c = chunks_[i];
     for (std::size_t w = 0; w < nw; ++w) {
       walls_.force[w] += c.wall_force[w];
       walls_.stiffness[w] += c.wall_stiffness[w];
     }
-    // A row's record index was into its thread's records.
-    const auto record_offset = static_cast<std::int64_t>(records_.size());
-    for (DashpotRow& row : thread_rows_[t]) {
-      if (row.record >= 0) row.record += record_offset;
-      rows_.push_back(row);
+    // A row's record index was into its chunk's records.
+    if (ctx.implicit) {
+      const auto record_offset = static_cast<std::int64_t>(records_.size());
+      for (DashpotRow& row : chunk_rows_[i]) {
+        if (row.record >= 0) row.record += record_offset;
+        rows_.push_back(row);
+      }
     }
-    if (record) records_.insert(records_.end(), thread_records_[t].begin(), thread_records_[t].end());
+    if (record) records_.insert(records_.end(), chunk_records_[i].begin(), chunk_records_[i].end());
     if (ctx.dissipation)
-      dissipation_.insert(dissipation_.end(), thread_dissipation_[t].begin(), thread_dissipation_[t].end());
+      dissipation_.insert(dissipation_.end(), chunk_dissipation_[i].begin(), chunk_dissipation_[i].end());
     finish(c);
   }
 }
@@ -244,7 +280,12 @@ void World::contact_forces(const StepContext& ctx) {
               pass.template operator()<false>();
             }
           };
-          auto walls_of = [&](ContactChunk& c) { wall_contacts<Law, kWork, kRecord>(table, h.pw, c); };
+          auto walls_of = [&](ContactChunk* chunks, std::size_t t, bool split) {
+            if (split)
+              wall_contacts<Law, kWork, kRecord, true>(table, h.pw, chunks, t);
+            else
+              wall_contacts<Law, kWork, kRecord, false>(table, h.pw, chunks, t);
+          };
           contact_pass(chunk_of, walls_of, ctx);
         };
         if (ctx.track_work) {
@@ -457,20 +498,24 @@ void World::particle_contacts(const LawTable<Law>& table, std::vector<typename L
   if constexpr (kSplit) chunk.spilled = spilled;
 }
 
-template <class Law, bool kWork, bool kRecord>
+template <class Law, bool kWork, bool kRecord, bool kSplit>
 void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::History>& hist,
-                          ContactChunk& chunk) {
+                          ContactChunk* chunks, std::size_t thread) {
   using History = typename Law::History;
   const std::size_t np = pw_.size();
-  const auto own_lo = chunk.own_lo;
-  const auto own_span = static_cast<std::size_t>(chunk.own_hi - chunk.own_lo);
-  const bool implicit = chunk.rows != nullptr;
-  ContactWork work;
+  (void)thread;
   for (std::size_t k = 0; k < np; ++k) {
     const auto w = static_cast<std::size_t>(pw_[k].a);
     const auto s = static_cast<std::size_t>(pw_[k].b);
     const Index body = shapes_.body[s];
-    if (static_cast<std::size_t>(body - own_lo) >= own_span) continue;  // another thread's body
+    ContactChunk* cp = chunks;
+    if constexpr (kSplit) {
+      const std::size_t ci = body_chunk_[static_cast<std::size_t>(body)];
+      if (contact_ranges_[ci].thread != thread) continue;  // another thread's body
+      cp = chunks + ci;
+    }
+    ContactChunk& chunk = *cp;
+    const bool implicit = chunk.rows != nullptr;
     const Vec2& c = shapes_.world_pos[s];
     const double r = shapes_.radius[s];
     const Vec2 q = closest_point_on_segment(walls_.p0[w], walls_.p1[w], c);
@@ -488,14 +533,14 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
     const Vec2 t = perp(n);
     const double ov = contact_overlap(r, dist);
     const double rho = contact_rho(r, ov);
-    const Vec2 cp = contact_point_wall(c, rho, n);
+    const Vec2 pt = contact_point_wall(c, rho, n);
     if (ov > settings_.max_overlap_ratio * r) [[unlikely]] {
       chunk.fail(-static_cast<Index>(w) - 1, static_cast<Index>(s), ov, r);  // thrown after the pass
     }
     const auto b = static_cast<std::size_t>(body);
     // Lever arm from B's centroid, velocity of B's material point relative
     // to the wall (kinematics.h).
-    const WallContactMotion cm = wall_contact_motion(cp, walls_.vel[w], bodies_.pos[b], bodies_.vel[b], bodies_.omega[b]);
+    const WallContactMotion cm = wall_contact_motion(pt, walls_.vel[w], bodies_.pos[b], bodies_.vel[b], bodies_.omega[b]);
     const Vec2 lb = cm.lb, vc = cm.vc;
     ContactInput in;
     in.overlap = ov;
@@ -533,7 +578,7 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
     }
     chunk.wall_stiffness[w] += p.normal.kn;
     if constexpr (kRecord) {
-      chunk.records->push_back({-static_cast<Index>(w) - 1, static_cast<Index>(s), cp, n, ov, o.fn, o.ft, o.m, o.sliding,
+      chunk.records->push_back({-static_cast<Index>(w) - 1, static_cast<Index>(s), pt, n, ov, o.fn, o.ft, o.m, o.sliding,
                           Vec2(0.0, 0.0)});
     }
     if constexpr (Law::kHasMomentDashpot) {
@@ -543,14 +588,14 @@ void World::wall_contacts(const LawTable<Law>& table, std::vector<typename Law::
       }
     }
     if constexpr (kWork) {
+      ContactWork& work = chunk.wall_work;
       work.slip += cw.slip;
       work.roll += cw.roll;
       work.visc += cw.visc;
       work.elastic += cw.elastic;
-      if (chunk.dissipation && (cw.slip != 0.0 || cw.roll != 0.0)) chunk.dissipation->push_back({cp, t, cw.slip, cw.roll});
+      if (chunk.dissipation && (cw.slip != 0.0 || cw.roll != 0.0)) chunk.dissipation->push_back({pt, t, cw.slip, cw.roll});
     }
   }
-  chunk.wall_work = work;
 }
 
 double World::elastic_energy() const {

@@ -1,7 +1,8 @@
 // The integrate phase: local damping, the leapfrog update of every body
-// (one range, or one range per thread) and of its shapes' places, the
+// (one range, or threaded, the contact pass's ranges) and of its shapes' places, the
 // walls' kinematic motion, and the integrator's share of the energy
 // bookkeeping.
+#include "core/threads.h"
 #include "core/world.h"
 
 #include <algorithm>
@@ -124,10 +125,9 @@ void World::integrate_range(std::size_t i0, std::size_t i1, PrevForces* prev, In
   part = {finite_sum, worst_move, {kinetic, damp_work, body_work, boundary}};
 }
 
-// Bodies in one range, or one range per thread (the contact pass's: each
-// thread integrates the bodies whose forces it summed, World::body_range);
-// the partial sums are combined in thread order (repeatable for a given
-// thread count).
+// Bodies in one range, or in the ranges of body_ranges (each on the
+// thread that summed its forces in the contact pass); the partial sums are
+// kept per range and combined in range order, whichever thread ran one.
 template <bool kDamp, bool kWork, bool kRaised>
 void World::integrate_bodies() {
   const double dt = dt_;
@@ -144,12 +144,16 @@ void World::integrate_bodies() {
     integrate_range<kDamp, kWork, kRaised>(0, n, prev, total);
     update_shapes(0, n);
   } else {
-    integrate_parts_.assign(static_cast<std::size_t>(nt), IntegratePartial{});  // storage reused after the first step
-#pragma omp parallel for num_threads(nt) schedule(static, 1)
-    for (int t = 0; t < nt; ++t) {
-      const auto [i0, i1] = body_range(static_cast<std::size_t>(t), static_cast<std::size_t>(nt));
-      integrate_range<kDamp, kWork, kRaised>(i0, i1, prev, integrate_parts_[static_cast<std::size_t>(t)]);
-      update_shapes(i0, i1);
+    const std::vector<BodyRange>& ranges = body_ranges(static_cast<std::size_t>(nt));
+    integrate_parts_.assign(ranges.size(), IntegratePartial{});  // storage reused after the first step
+#pragma omp parallel num_threads(nt)
+    {
+      const std::size_t t = thread_index();
+      for (std::size_t i = 0; i < ranges.size(); ++i) {
+        if (ranges[i].thread != t) continue;
+        integrate_range<kDamp, kWork, kRaised>(ranges[i].lo, ranges[i].hi, prev, integrate_parts_[i]);
+        update_shapes(ranges[i].lo, ranges[i].hi);
+      }
     }
     for (const IntegratePartial& p : integrate_parts_) {
       total.finite_sum += p.finite_sum;

@@ -1,5 +1,6 @@
 shearband_test(test_core
   test_broadphase.cpp
+  test_chunk_queue.cpp
   test_contact_law.cpp
   test_world.cpp
   test_kinematics.cpp

@@ -307,8 +307,8 @@ TEST(World, ThreadedStepsRepeatAndMatchOneThread) {
 // A 70 x 70 grid of discs (~4,900, enough pairs for the threaded loops),
 // each moving and turning at random, pressed on by four walls, each wall
 // touching a whole row or column: the left column lies in the first
-// thread's bodies, the right one in the second's, the top and bottom rows
-// in both.
+// chunk's bodies of a threaded contact pass, the right one in the last
+// chunk's, the top and bottom rows in every chunk's.
 constexpr int kGridSide = 70;
 std::unique_ptr<World> pressed_grid(const WorldSettings& s) {
   constexpr double spacing = 1.95e-3;  // m
@@ -361,15 +361,64 @@ TEST(World, PrefetchingContactPassMovesTheDiscsAsThePlainOne) {
   }
 }
 
-// Threads and walls: with two threads each thread computes the wall
-// contacts of its own bodies (World::contact_pass). On pressed_grid, from
+// Any thread count from two on gives the same run, bit for bit: the
+// threaded contact pass splits into chunks set by the pairs alone, and
+// sums per chunk in chunk order, whichever thread ran a chunk
+// (World::contact_pass, core/chunk_queue.h); the integration keeps its
+// sums per chunk too. On pressed_grid (walls on every side, one moving,
+// local damping, the energy ledger on), 200 steps at 2, 3 and 4 threads:
+// the bodies, the walls' forces and the ledger's terms are equal. Three
+// and four threads on this two-core machine also make the threads' speeds
+// unequal, so chunks change hands from step to step. Against one thread
+// the run differs (in round-off): asserted, or the comparison would be of
+// one-thread runs.
+TEST(World, ThreadedStepsAreTheSameForAnyThreadCountFromTwo) {
+  auto run = [](int threads) {
+    WorldSettings s;
+    s.threads = threads;
+    s.local_damping = 0.3;
+    auto w = pressed_grid(s);
+    LinearLaw::Params p;
+    p.normal = {1e6, 0.1, 0.0, true};
+    p.tangential = {1e6, 0.0, 0.0, 0.5};
+    w->set_law(LawTable<LinearLaw>(1, p));
+    w->walls().vel[3] = Vec2(0.0, -0.05);  // m/s: the top wall comes down
+    w->track_work(true);
+    w->run(200);
+    return w;
+  };
+  const auto one = run(1), two = run(2);
+  ASSERT_GT(two->candidate_pairs(), 2 * 4096);  // at least two chunks
+  bool differs_from_one = false;
+  for (Index i = 0; i < one->bodies().size(); ++i) differs_from_one |= one->bodies().pos[i] != two->bodies().pos[i];
+  EXPECT_TRUE(differs_from_one) << "the contact pass never ran threaded";
+  for (const int threads : {3, 4}) {
+    const auto other = run(threads);
+    for (Index i = 0; i < two->bodies().size(); ++i) {
+      ASSERT_EQ(other->bodies().pos[i], two->bodies().pos[i]) << "body " << i << ", " << threads << " threads";
+      ASSERT_EQ(other->bodies().vel[i], two->bodies().vel[i]) << "body " << i << ", " << threads << " threads";
+      ASSERT_EQ(other->bodies().angle[i], two->bodies().angle[i]) << "body " << i << ", " << threads << " threads";
+      ASSERT_EQ(other->bodies().omega[i], two->bodies().omega[i]) << "body " << i << ", " << threads << " threads";
+    }
+    for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(other->walls().force[k], two->walls().force[k]) << "wall " << k;
+    const auto a = other->step_work(), b = two->step_work();
+    EXPECT_EQ(a.kinetic, b.kinetic);
+    EXPECT_EQ(a.damp, b.damp);
+    EXPECT_EQ(a.slip, b.slip);
+    EXPECT_EQ(a.boundary, b.boundary);
+  }
+}
+
+// Threads and walls: with two threads the wall contacts of each chunk's
+// bodies are computed by the thread that ran the chunk
+// (World::contact_pass). On pressed_grid, from
 // the same start, one step recorded:
 //   - every wall contact's force is the same at 1 and 2 threads, bit for
 //     bit (its inputs are the start state);
 //   - each wall's total is the sum of its contacts' forces (the records,
 //     summed here), and its stiffness k_n times its contact count;
-//   - the wall records come in two groups, one after each thread's
-//     particle records: the walls were split between the threads;
+//   - the wall records come in groups, one after each chunk's particle
+//     records: the walls were split between the chunks;
 //   - a wall overlapping too much inside the threaded pass stops the run
 //     with the wall named (an exception must not leave the parallel region).
 TEST(World, ThreadedWallContactsMatchOneThreadAndTheirRecords) {
@@ -415,7 +464,7 @@ TEST(World, ThreadedWallContactsMatchOneThreadAndTheirRecords) {
     }
   }
 
-  // Two groups of wall records at two threads: a particle record after a
+  // Groups of wall records at two threads: a particle record after a
   // wall record. (On one thread they all come after the particle pairs.)
   auto particle_after_wall = [](const World& w) {
     bool wall_seen = false;
@@ -429,8 +478,8 @@ TEST(World, ThreadedWallContactsMatchOneThreadAndTheirRecords) {
   EXPECT_TRUE(particle_after_wall(*two));
 
   // A wall pushed in past the limit stops the next step, on one thread
-  // and on two, in either thread's bodies: the left wall (0, the first
-  // thread's) and the right one (1, the second's). Half a radius and more.
+  // and on two, in the first chunk's bodies and in the last one's: the
+  // left wall (0) and the right one (1). Half a radius and more.
   for (const auto& [threads, wall] : {std::pair{1, 0}, std::pair{2, 0}, std::pair{2, 1}}) {
     const auto w = build(threads);
     const double shift = wall == 0 ? 0.7e-3 : -0.7e-3;  // m, inwards
@@ -447,8 +496,8 @@ TEST(World, ThreadedWallContactsMatchOneThreadAndTheirRecords) {
 }
 
 // The implicit moment dashpots' rows (World::implicit_dashpots) with two
-// threads: each thread lists its particle rows, then its wall rows, each
-// pointing at its record in the thread's own records, re-pointed when the
+// threads: each chunk lists its particle rows, then its wall rows, each
+// pointing at its record in the chunk's own records, re-pointed when the
 // lists are joined. With 003's rolling friction and a moment dashpot on
 // pressed_grid's turning discs, every recorded contact carries its
 // dashpot's moment: the same moment at one and two threads (to the
