@@ -117,8 +117,8 @@ int main(int argc, char** argv) {
   run->add_flag("--force", force, "write over another run's results in --out");
   int threads = 1;
   run->add_option("--threads", threads,
-                  "OpenMP threads (a run repeats bit for bit at a given count; between counts the force sums' "
-                  "round-off differs; resume keeps the count)")
+                  "OpenMP threads (a run repeats bit for bit at a given count; the grains move the same at any count "
+                  "from 2 on, one thread sums the forces in another order (round-off); resume keeps the count)")
       ->check(CLI::Range(1, 256));
 
   std::string resume_dir;
