@@ -6,11 +6,16 @@ namespace sb {
 
 namespace {
 
-// The calling thread's share of the polar binning, which also bins the
-// whole map: 2/5, where the two threads' work comes out even if the map
-// costs a fifth of the polar binning (perf of 001's disc case: the map's
-// pixel and its loop ~2% of the samples, the polar binning ~10%).
-constexpr double kFirstPolarShare = 0.4;
+// The polar binning's parts: the list cut in kParts, a number that does
+// not depend on the threads, each part summed on its own and the parts
+// added in order, so that the histogram is the same at any thread count
+// from two on. The calling thread, which also bins the whole map, takes
+// the first 2/5 of the parts (kFirstParts): where the two threads' work
+// comes out even if the map costs a fifth of the polar binning (perf of
+// 001's disc case: the map's pixel and its loop ~2% of the samples, the
+// polar binning ~10%); the other threads share the rest.
+constexpr std::size_t kParts = 10;
+constexpr std::size_t kFirstParts = 4;
 
 double work_of(const ContactDissipation& c) { return c.slip + c.roll; }  // J, 001 §4.3
 
@@ -29,13 +34,13 @@ void DissipationBinning::add(const std::vector<ContactDissipation>& d, Dissipati
     return;
   }
   const auto t_count = static_cast<std::size_t>(nt);
-  if (parts_.size() != t_count || parts_[0].sectors() != polar->sectors())
-    parts_.assign(t_count, PolarAccumulator(polar->sectors()));
-  // Thread t bins the polar part [cut(t), cut(t + 1)).
+  if (parts_.size() != kParts || parts_[0].sectors() != polar->sectors())
+    parts_.assign(kParts, PolarAccumulator(polar->sectors()));
+  // Part p bins the list's [n p / kParts, n (p + 1) / kParts); thread t
+  // bins the parts [first_part(t), first_part(t + 1)).
   const std::size_t n = d.size();
-  const auto first = static_cast<std::size_t>(kFirstPolarShare * static_cast<double>(n));
-  auto cut = [&](std::size_t t) {
-    return t == 0 ? 0 : first + (n - first) * (t - 1) / (t_count - 1);
+  auto first_part = [&](std::size_t t) {
+    return t == 0 ? 0 : kFirstParts + (kParts - kFirstParts) * (t - 1) / (t_count - 1);
   };
   failed_.assign(t_count, nullptr);
 #pragma omp parallel num_threads(nt)
@@ -44,9 +49,11 @@ void DissipationBinning::add(const std::vector<ContactDissipation>& d, Dissipati
     try {
       if (t == 0 && map)
         for (const ContactDissipation& c : d) map->add(c.point, work_of(c));
-      PolarAccumulator& part = parts_[t];
-      part.clear();
-      for (std::size_t i = cut(t); i < cut(t + 1); ++i) part.add(d[i].tangent, work_of(d[i]));
+      for (std::size_t p = first_part(t); p < first_part(t + 1); ++p) {
+        PolarAccumulator& part = parts_[p];
+        part.clear();
+        for (std::size_t i = n * p / kParts; i < n * (p + 1) / kParts; ++i) part.add(d[i].tangent, work_of(d[i]));
+      }
     } catch (...) {
       failed_[t] = std::current_exception();
     }

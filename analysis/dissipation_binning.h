@@ -5,12 +5,12 @@
 //
 // With threads, the polar binning (atan2 and the sector, a tenth of a
 // biaxial run's shearing step on two threads, all of it on the calling
-// thread before) is split: the calling thread bins the map, every
-// contact in list order, and the first share of the list into a polar
-// part of its own; the others bin the rest into theirs; the parts are
-// added to the histogram in thread order. The map is so the same at any
-// thread count; the histogram differs between counts in round-off and
-// repeats bit for bit at a given count.
+// thread before) is split: the list is cut in a fixed number of parts,
+// each binned into a polar part of its own; the calling thread bins the
+// map, every contact in list order, and the first parts, the others the
+// rest; the parts are added to the histogram in part order. The map is so
+// the same at any thread count, the histogram at any count from two on
+// (one thread sums it in list order: round-off) and run to run.
 #pragma once
 
 #include "analysis/dissipation_map.h"
@@ -29,7 +29,7 @@ class DissipationBinning {
   void add(const std::vector<ContactDissipation>& d, DissipationMap* map, PolarAccumulator* polar, int threads);
 
  private:
-  std::vector<PolarAccumulator> parts_;    // per thread, kept from step to step
+  std::vector<PolarAccumulator> parts_;    // per part of the list, kept from step to step
   std::vector<std::exception_ptr> failed_;  // per thread: an exception must not leave the parallel region
 };
 

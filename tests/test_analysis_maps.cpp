@@ -164,8 +164,9 @@ TEST(AnalysisPolar, SectorsSumToTheTotalWorkAndArePointSymmetric) {
 // outside the map. On one thread the map and the histogram are the
 // loop's, bit for bit; on two the map still is (one thread bins all of
 // it, in list order) and the histogram's sectors agree to round-off, the
-// same again when repeated; an error in the second thread's share (a
-// tangent that is NaN) reaches the caller as the histogram's InputError.
+// same again when repeated, and the same at three and four threads; an
+// error in the second thread's share (a tangent that is NaN) reaches the
+// caller as the histogram's InputError.
 TEST(AnalysisDissipationBinning, TwoThreadsGiveTheLoopsMapAndItsHistogramToRoundOff) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -207,6 +208,15 @@ TEST(AnalysisDissipationBinning, TwoThreadsGiveTheLoopsMapAndItsHistogramToRound
       EXPECT_NEAR(polar2.sums()[k], polar_loop.sums()[k], 1e-12 * polar_loop.total()) << "sector " << k;
     if (repeat == 0) first_two.assign(polar2.sums().begin(), polar2.sums().end());
     else EXPECT_TRUE(std::equal(first_two.begin(), first_two.end(), polar2.sums().begin()));
+  }
+  // Three and four threads: the same histogram as two, bit for bit (the
+  // list is cut in parts that do not depend on the threads).
+  for (const int threads : {3, 4}) {
+    DissipationMap map_n = fresh_map();
+    PolarAccumulator polar_n(36);
+    binning.add(d, &map_n, &polar_n, threads);
+    EXPECT_TRUE(same_map(map_n)) << threads << " threads";
+    EXPECT_TRUE(std::equal(first_two.begin(), first_two.end(), polar_n.sums().begin())) << threads << " threads";
   }
 
   // Either accumulator alone.

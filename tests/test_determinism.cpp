@@ -2,7 +2,8 @@
 //
 //   1. The same case run twice gives bit-identical outputs at a fixed
 //      thread count (1 and 2): every series.csv column but wall_s, and
-//      summary.json but its wall-clock fields.
+//      summary.json but its wall-clock fields; and 3 threads give the
+//      2-thread outputs.
 //   2. Between 1 and 2 threads every series.csv column agrees within a
 //      stated round-off bound.
 //   3. The physics does not depend on the order the bodies are stored in,
@@ -179,10 +180,8 @@ nlohmann::json without_wall_time(nlohmann::json j) {
 
 constexpr const char* kWallTimeColumn = "wall_s";
 
-// Runs twice at `threads` and compares the outputs bit for bit.
-void expect_repeats(int threads) {
-  const CaseRun& a = run_at(threads, 0);
-  const CaseRun& b = run_at(threads, 1);
+// Two runs' outputs compared bit for bit.
+void expect_same(const CaseRun& a, const CaseRun& b) {
   ASSERT_EQ(a.series.columns, b.series.columns);
   ASSERT_EQ(a.series.rows.size(), b.series.rows.size());
   ASSERT_GE(a.series.rows.size(), 10u);        // the shear, recorded every 20 steps
@@ -214,6 +213,9 @@ void expect_repeats(int threads) {
   EXPECT_TRUE(sa == sb) << "summary.json differs (JSON patch from the first run to the second): "
                         << nlohmann::json::diff(sa, sb).dump(1);
 }
+
+// Runs twice at `threads` and compares the outputs bit for bit.
+void expect_repeats(int threads) { expect_same(run_at(threads, 0), run_at(threads, 1)); }
 
 // ---- storage order ---------------------------------------------------------
 
@@ -438,6 +440,15 @@ TEST(Determinism, SameCaseTwiceIsBitIdenticalOnOneThread) {
 
 TEST(Determinism, SameCaseTwiceIsBitIdenticalOnTwoThreads) {
   expect_repeats(2);
+}
+
+// Three threads against two: the same outputs, bit for bit. The threaded
+// contact pass and the dissipation binning cut their work in parts set by
+// the data, not by the threads (core/world_contacts.cpp,
+// analysis/dissipation_binning.h). That the two-thread run is not the
+// one-thread one is asserted below (OneAndTwoThreads...).
+TEST(Determinism, ThreeThreadsGiveTheTwoThreadRunBitForBit) {
+  expect_same(run_at(3, 0), run_at(2, 0));
 }
 
 // One thread against two, every series.csv column but wall_s: the largest
