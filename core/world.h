@@ -401,6 +401,8 @@ class World {
     std::size_t thread = 0;
   };
   const std::vector<BodyRange>& body_ranges(std::size_t t_count);
+  // [0, n) cut into t_count even ranges, range t on thread t (world_contacts.cpp).
+  static void even_ranges(std::size_t n, std::size_t t_count, std::vector<BodyRange>& out);
   static std::size_t contact_chunks(std::size_t pairs);  // a threaded contact pass's chunks (world_contacts.cpp)
   // The wall pairs: all of them into chunks[0], or (kSplit, a threaded
   // pass) those of the bodies of the chunks that ran on `thread`, each into

@@ -231,8 +231,7 @@ void World::update_broadphase() {
     if (plain_ && ns == bodies_.pos.size()) {
       scan_ranges_ = body_ranges(t_count);
     } else {
-      scan_ranges_.resize(t_count);
-      for (std::size_t t = 0; t < t_count; ++t) scan_ranges_[t] = {ns * t / t_count, ns * (t + 1) / t_count, t};
+      even_ranges(ns, t_count, scan_ranges_);
     }
     range_moved_.resize(scan_ranges_.size());
 #pragma omp parallel num_threads(nt)

@@ -52,9 +52,13 @@ int World::threads_for(std::size_t items) const { return sb::threads_for(items, 
 const std::vector<World::BodyRange>& World::body_ranges(std::size_t t_count) {
   const std::size_t n = bodies_.pos.size();
   if (contact_threads_ == t_count && !contact_ranges_.empty() && contact_ranges_.back().hi == n) return contact_ranges_;
-  split_ranges_.resize(t_count);
-  for (std::size_t t = 0; t < t_count; ++t) split_ranges_[t] = {n * t / t_count, n * (t + 1) / t_count, t};
+  even_ranges(n, t_count, split_ranges_);
   return split_ranges_;
+}
+
+void World::even_ranges(std::size_t n, std::size_t t_count, std::vector<BodyRange>& out) {
+  out.resize(t_count);
+  for (std::size_t t = 0; t < t_count; ++t) out[t] = {n * t / t_count, n * (t + 1) / t_count, t};
 }
 
 // The chunks of a threaded pass over `pairs` particle pairs: a number set
