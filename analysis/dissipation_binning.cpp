@@ -10,12 +10,12 @@ namespace {
 // not depend on the threads, each part summed on its own and the parts
 // added in order, so that the histogram is the same at any thread count
 // from two on. The calling thread, which also bins the whole map, takes
-// the first 2/5 of the parts (kFirstParts): where the two threads' work
-// comes out even if the map costs a fifth of the polar binning (perf of
-// 001's disc case: the map's pixel and its loop ~2% of the samples, the
-// polar binning ~10%); the other threads share the rest.
+// the first part (kFirstParts): where the two threads' work comes out
+// even with the map at ~6 ns a contact and the polar binning at ~8
+// (PolarAccumulator::add; before it, at ~40 ns, the first thread took 4
+// of the 10 parts); the other threads share the rest.
 constexpr std::size_t kParts = 10;
-constexpr std::size_t kFirstParts = 4;
+constexpr std::size_t kFirstParts = 1;
 
 double work_of(const ContactDissipation& c) { return c.slip + c.roll; }  // J, 001 §4.3
 

@@ -3,14 +3,13 @@
 // histogram (001 §4.4, by tangential direction): each contact's sliding
 // plus rolling work.
 //
-// With threads, the polar binning (atan2 and the sector, a tenth of a
-// biaxial run's shearing step on two threads, all of it on the calling
-// thread before) is split: the list is cut in a fixed number of parts,
-// each binned into a polar part of its own; the calling thread bins the
-// map, every contact in list order, and the first parts, the others the
-// rest; the parts are added to the histogram in part order. The map is so
-// the same at any thread count, the histogram at any count from two on
-// (one thread sums it in list order: round-off) and run to run.
+// With threads, the polar binning (the sector of each contact's tangent)
+// is split: the list is cut in a fixed number of parts, each binned into
+// a polar part of its own; the calling thread bins the map, every contact
+// in list order, and the first part, the others the rest; the parts are
+// added to the histogram in part order. The map is so the same at any
+// thread count, the histogram at any count from two on (one thread sums
+// it in list order: round-off) and run to run.
 #pragma once
 
 #include "analysis/dissipation_map.h"

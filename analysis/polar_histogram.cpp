@@ -14,6 +14,15 @@ PolarAccumulator::PolarAccumulator(int sectors) {
   if (sectors < 2 || sectors % 2 != 0)
     throw InputError("PolarAccumulator: sectors must be even and >= 2, got " + std::to_string(sectors));
   sums_.assign(static_cast<std::size_t>(sectors), 0.0);
+  const int half = sectors / 2;
+  for (int k = 1; k < half; ++k) edges_.emplace_back(std::cos(k * sector_width()), std::sin(k * sector_width()));
+  bin_sector_.assign(kBinsPerSector * static_cast<std::size_t>(half), 0);
+  for (std::size_t b = 0; b < bin_sector_.size(); ++b) {
+    const double p = 2.0 * static_cast<double>(b) / static_cast<double>(bin_sector_.size());
+    std::size_t k = 0;
+    while (k + 1 < static_cast<std::size_t>(half) && pseudo_angle(edges_[k]) <= p) ++k;
+    bin_sector_[b] = k;
+  }
 }
 
 int PolarAccumulator::line_sector(double theta) const {
@@ -39,9 +48,60 @@ void PolarAccumulator::add_angle(double theta, double work) {
   sums_[k + sums_.size() / 2] += half_work;  // theta + 180 deg
 }
 
+// The sector of a direction without its angle: the direction turned into
+// the upper half plane (the line is the same), a first guess from its
+// pseudo-angle, then the two edges around the guess, each by the sign of
+// its cross product with the direction (|direction| sin of the angle
+// between them), moving the guess while the direction lies beyond one.
+// atan2 and the branch on the angle's sign, which a contact's tangent
+// takes at random, were four fifths of the binning, 40 ns a contact (some
+// 15% of a 001 disc case's shearing step on one thread). A direction
+// within kEdgeMargin (rad) of an edge, or of the line at 0 and 180 deg,
+// goes the old way, add_angle(atan2): the rounding of atan2, of the shift
+// by pi and of t / w put that way's edges within ~1e-15 rad of k w, and the
+// edges' directions and the cross products are as close, so every other
+// direction lands in the same sector either way (test_analysis_maps).
 void PolarAccumulator::add(const Vec2& direction, double work) {
-  if (!(direction.squaredNorm() > 0.0)) throw InputError("PolarAccumulator: zero direction");
-  add_angle(std::atan2(direction.y(), direction.x()), work);
+  constexpr double kEdgeMargin = 1e-12;  // rad
+  const double x = direction.x(), y = direction.y();
+  if (!(x * x + y * y > 0.0)) throw InputError("PolarAccumulator: zero direction");
+  const double turn = 1.0 - 2.0 * static_cast<double>(y < 0.0);  // -1 below the x axis: no branch
+  const Vec2 u(turn * x, turn * y);
+  const double margin = kEdgeMargin * (std::fabs(x) + std::fabs(y));  // >= kEdgeMargin |direction|
+  if (!(u.y() > margin)) [[unlikely]] {  // near 0 or 180 deg, or not finite
+    add_angle(std::atan2(y, x), work);
+    return;
+  }
+  // u.y() > 0: the pseudo-angle is in [0, 2], its bin in range.
+  const std::size_t bins = bin_sector_.size();
+  std::size_t k = bin_sector_[std::min(bins - 1, static_cast<std::size_t>(pseudo_angle(u) * (0.5 * static_cast<double>(bins))))];
+  const std::size_t last = edges_.size();  // the last sector of the half plane
+  auto cross = [&](std::size_t edge) { return edges_[edge - 1].x() * u.y() - edges_[edge - 1].y() * u.x(); };
+  for (;;) {
+    if (k > 0) {  // edge k: the direction must lie beyond it
+      const double c = cross(k);
+      if (!(std::fabs(c) > margin)) [[unlikely]]
+        break;
+      if (c < 0.0) {
+        --k;
+        continue;
+      }
+    }
+    if (k < last) {  // edge k + 1: the direction must lie before it
+      const double c = cross(k + 1);
+      if (!(std::fabs(c) > margin)) [[unlikely]]
+        break;
+      if (c > 0.0) {
+        ++k;
+        continue;
+      }
+    }
+    const double half_work = 0.5 * work;
+    sums_[k] += half_work;                     // the line's angle
+    sums_[k + sums_.size() / 2] += half_work;  // + 180 deg
+    return;
+  }
+  add_angle(std::atan2(y, x), work);  // within kEdgeMargin of an edge
 }
 
 double PolarAccumulator::total() const {

@@ -13,6 +13,7 @@
 
 #include "core/types.h"
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -22,7 +23,8 @@ class PolarAccumulator {
  public:
   explicit PolarAccumulator(int sectors = 36);  // even, >= 2
 
-  // w (J) along an axial direction (any non-zero vector, e.g. perp(normal)).
+  // w (J) along an axial direction (any non-zero vector, e.g. perp(normal)),
+  // in the sector add_angle(atan2(y, x), w) puts it (see the .cpp).
   void add(const Vec2& direction, double work);
   // w (J) along the line at angle theta (rad, CCW+ from +x, any value).
   void add_angle(double theta, double work);
@@ -45,7 +47,16 @@ class PolarAccumulator {
   bool assign(std::span<const double> sums);
 
  private:
+  // 1 - x / (|x| + y): rises with the angle of a direction (y >= 0) from 0
+  // at 0 deg to 2 at 180 deg, without a trigonometric call.
+  static double pseudo_angle(const Vec2& d) { return 1.0 - d.x() / (std::fabs(d.x()) + d.y()); }
   std::vector<double> sums_;
+  // add's sector search: the unit directions of the edges k w (k = 1 ..
+  // sectors/2 - 1, at k - 1), and for each of kBins bins of the pseudo-angle
+  // over [0, 2], the sector at the bin's low end.
+  static constexpr std::size_t kBinsPerSector = 4;
+  std::vector<Vec2> edges_;
+  std::vector<std::size_t> bin_sector_;
 };
 
 }  // namespace sb

@@ -145,6 +145,43 @@ TEST(AnalysisPolar, LineSectorFollowsItsDefinitionAtEveryEdge) {
   }
 }
 
+// add(direction) finds the sector without atan2 (polar_histogram.cpp);
+// it must put every direction where add_angle(atan2(y, x)) does: random
+// directions of any length, the sector edges' directions and their
+// neighbours a few ulps and 1e-13 to 1e-9 rad either way (where add
+// falls back to atan2, and just outside that margin), the axes and their
+// neighbours with +-0, in 2, 36, 72 and 360 sectors. The reference is the
+// angle's own binning, one direction at a time.
+TEST(AnalysisPolar, AddPutsEveryDirectionWhereItsAtan2AngleGoes) {
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> scale(-150.0, 150.0);
+  for (const int sectors : {36, 2, 72, 360}) {
+    const double w = 2.0 * kPi / sectors;  // rad
+    std::vector<Vec2> dirs{{1, 0}, {-1, 0}, {1, -0.0}, {-1, -0.0}, {0, 1}, {0, -1}, {-0.0, 1}, {-0.0, -1},
+                           {1, 1e-300}, {1, -1e-300}, {-1, 1e-300}, {-1, -1e-300}, {1e-300, 1}, {3e200, -4e200}};
+    for (int k = -sectors; k <= sectors; ++k) {
+      for (const double off : {0.0, 1e-16, -1e-16, 4e-16, -4e-16, 1e-13, -1e-13, 2e-12, -2e-12, 1e-9, -1e-9}) {
+        const double a = k * w + off;
+        dirs.emplace_back(std::cos(a), std::sin(a));
+        dirs.emplace_back(std::nextafter(std::cos(a), 2.0), std::nextafter(std::sin(a), -2.0));
+        dirs.emplace_back(1e-7 * std::cos(a), 1e-7 * std::sin(a));
+      }
+    }
+    const int random = sectors == 36 ? 300000 : 30000;
+    for (int k = 0; k < random; ++k) dirs.emplace_back(Vec2(g(rng), g(rng)) * std::pow(10.0, scale(rng)));
+    PolarAccumulator by_add(sectors), by_angle(sectors);
+    for (const Vec2& d : dirs) {
+      by_add.clear();
+      by_angle.clear();
+      by_add.add(d, 1.0);
+      by_angle.add_angle(std::atan2(d.y(), d.x()), 1.0);
+      ASSERT_TRUE(std::equal(by_add.sums().begin(), by_add.sums().end(), by_angle.sums().begin()))
+          << sectors << " sectors, direction (" << d.x() << ", " << d.y() << "), angle " << std::atan2(d.y(), d.x());
+    }
+  }
+}
+
 TEST(AnalysisPolar, SectorsSumToTheTotalWorkAndArePointSymmetric) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> ua(-10.0, 10.0), uw(0.0, 1.0);
