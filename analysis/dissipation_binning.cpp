@@ -9,28 +9,40 @@ namespace {
 // The polar binning's parts: the list cut in kParts, a number that does
 // not depend on the threads, each part summed on its own and the parts
 // added in order, so that the histogram is the same at any thread count
-// from two on. The calling thread, which also bins the whole map, takes
-// the first part (kFirstParts): where the two threads' work comes out
-// even with the map at ~6 ns a contact and the polar binning at ~8
-// (PolarAccumulator::add; before it, at ~40 ns, the first thread took 4
-// of the 10 parts); the other threads share the rest.
+// from two on. The calling thread bins the whole map, the other threads
+// share the parts (kFirstParts of them go with the map): in a 001 disc
+// case's shearing step the map (bin_map) and the polar binning
+// (PolarAccumulator::add) take about the same time, 4.5% and 4.1% of the
+// samples on one thread. Before add lost atan2 (40 ns a contact) the
+// first thread took 4 of the 10 parts.
 constexpr std::size_t kParts = 10;
-constexpr std::size_t kFirstParts = 1;
+constexpr std::size_t kFirstParts = 0;
 
 double work_of(const ContactDissipation& c) { return c.slip + c.roll; }  // J, 001 §4.3
+
+// The map's pixels are out of cache after the contact pass (its loads
+// were two thirds of the binning's time in a 001 disc case): each is
+// asked for kAhead contacts before it is added to, in a loop of its own.
+void bin_map(const std::vector<ContactDissipation>& d, DissipationMap& map) {
+  constexpr std::size_t kAhead = 16;
+  const std::size_t n = d.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) map.prefetch(d[i + kAhead].point);
+    map.add(d[i].point, work_of(d[i]));
+  }
+}
 
 }  // namespace
 
 void DissipationBinning::add(const std::vector<ContactDissipation>& d, DissipationMap* map, PolarAccumulator* polar,
                              int threads) {
-  // A short list on one thread (core/threads.h: the binning costs ~30 ns
-  // a contact, as the contact loop's pairs).
+  // A short list on one thread (core/threads.h; the binning costs ~10-15
+  // ns a contact).
   const int nt = polar ? threads_for(d.size(), threads) : 1;
   if (nt <= 1) {
-    for (const ContactDissipation& c : d) {
-      if (map) map->add(c.point, work_of(c));
-      if (polar) polar->add(c.tangent, work_of(c));
-    }
+    if (map) bin_map(d, *map);
+    if (polar)
+      for (const ContactDissipation& c : d) polar->add(c.tangent, work_of(c));
     return;
   }
   const auto t_count = static_cast<std::size_t>(nt);
@@ -47,8 +59,7 @@ void DissipationBinning::add(const std::vector<ContactDissipation>& d, Dissipati
   {
     const std::size_t t = thread_index();
     try {
-      if (t == 0 && map)
-        for (const ContactDissipation& c : d) map->add(c.point, work_of(c));
+      if (t == 0 && map) bin_map(d, *map);
       for (std::size_t p = first_part(t); p < first_part(t + 1); ++p) {
         PolarAccumulator& part = parts_[p];
         part.clear();

@@ -19,14 +19,6 @@ DissipationMap::DissipationMap(const Vec2& origin, double pixel, int nx, int ny)
   values_.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0.0);
 }
 
-long long DissipationMap::pixel_of(const Vec2& point) const {
-  const double fx = std::floor((point.x() - origin_.x()) / pixel_);
-  const double fy = std::floor((point.y() - origin_.y()) / pixel_);
-  // NaN fails both comparisons and lands outside.
-  if (!(fx >= 0.0 && fx < nx_ && fy >= 0.0 && fy < ny_)) return -1;
-  return static_cast<long long>(fy) * nx_ + static_cast<long long>(fx);
-}
-
 Vec2 DissipationMap::pixel_centre(int ix, int iy) const {
   return origin_ + Vec2((ix + 0.5) * pixel_, (iy + 0.5) * pixel_);
 }

@@ -15,6 +15,7 @@
 
 #include "core/types.h"
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -33,8 +34,22 @@ class DissipationMap {
     else
       values_[static_cast<std::size_t>(k)] += work;
   }
-  // Index into values() of the pixel holding `point`, -1 if outside.
-  long long pixel_of(const Vec2& point) const;
+  // Starts loading the pixel holding `point` into the cache (nothing if
+  // outside): the binning asks for one a few contacts ahead.
+  void prefetch(const Vec2& point) const {
+    const long long k = pixel_of(point);
+    if (k >= 0) __builtin_prefetch(&values_[static_cast<std::size_t>(k)], 1);
+  }
+  // Index into values() of the pixel holding `point`, -1 if outside
+  // (inline: a biaxial run calls it for every dissipating contact of
+  // every step).
+  long long pixel_of(const Vec2& point) const {
+    const double fx = std::floor((point.x() - origin_.x()) / pixel_);
+    const double fy = std::floor((point.y() - origin_.y()) / pixel_);
+    // NaN fails both comparisons and lands outside.
+    if (!(fx >= 0.0 && fx < nx_ && fy >= 0.0 && fy < ny_)) return -1;
+    return static_cast<long long>(fy) * nx_ + static_cast<long long>(fx);
+  }
   Vec2 pixel_centre(int ix, int iy) const;  // m
 
   std::span<const double> values() const { return values_; }  // J per pixel, row-major from the bottom
