@@ -51,12 +51,14 @@ struct StepWork {
 };
 
 // Per-body forces of the previous tracked step (the trapezoid's other end).
+// The forces first, then the moments: 80 bytes, where each moment after
+// its (16-byte aligned) force took 96; the integrator streams one a body.
 struct PrevForces {
   Vec2 damp{0.0, 0.0};      // N, local damping force
-  double damp_m = 0.0;      // N m
   Vec2 ext{0.0, 0.0};       // N, external load (World::loads())
-  double ext_m = 0.0;       // N m
   Vec2 reaction{0.0, 0.0};  // N, contact force on a kinematic (fixed-DOF) body
+  double damp_m = 0.0;      // N m
+  double ext_m = 0.0;       // N m
   double reaction_m = 0.0;  // N m
 };
 

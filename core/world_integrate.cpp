@@ -94,6 +94,7 @@ void World::integrate_range(std::size_t i0, std::size_t i1, PrevForces* prev, In
       }
       kinetic += 0.5 * (mass_int * free.cwiseProduct(v0).dot(v) + free_r * inertia_int * w0 * w);
       PrevForces& pf = prev[i];
+      __builtin_prefetch(&prev[std::min(i + 8, i1 - 1)], 1);  // out of cache after the contact pass
       const Vec2 fd = f - bodies_.force[i];
       const double md = m - bodies_.moment[i];
       const Vec2 fe = have_loads ? loads_.force[i] : Vec2(0.0, 0.0);
@@ -109,7 +110,7 @@ void World::integrate_range(std::size_t i0, std::size_t i1, PrevForces* prev, In
         boundary += (0.5 * (pf.ext + fe)).cwiseProduct(free).dot(dx) + 0.5 * (pf.ext_m + me) * free_r * dth;
         boundary -= (0.5 * (pf.reaction + fr)).dot(dx) + 0.5 * (pf.reaction_m + mr) * dth;
       }
-      pf = {fd, md, fe, me, fr, mr};
+      pf = {fd, fe, fr, md, me, mr};
     }
     (void)vx0;
     (void)vy0;

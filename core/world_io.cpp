@@ -257,7 +257,7 @@ void fields(A& a, T& p) {
 
 template <class A, Is<PrevForces> T>
 void fields(A& a, T& p) {
-  auto& [damp, damp_m, ext, ext_m, reaction, reaction_m] = p;
+  auto& [damp, ext, reaction, damp_m, ext_m, reaction_m] = p;  // the checkpoint keeps the order below
   all(a, damp, damp_m, ext, ext_m, reaction, reaction_m);
 }
 
