@@ -1,5 +1,6 @@
 #include "cases/outputs/output.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -24,12 +25,17 @@ fs::path partial_of(const fs::path& path) { return path.string() + ".partial"; }
 
 std::string format_double(double v) {
   char buf[32];
-  // Shortest of %.15g / %.16g / %.17g that reads back exactly.
+  // Shortest of %.15g / %.16g / %.17g that reads back exactly, by
+  // to_chars in the general format with a precision (specified as printf's
+  // %.*g, so the same text) and from_chars (strtod's value): snprintf and
+  // strtod were 2.5% of a 001 case's shearing samples on the first thread.
+  char* end = buf;
   for (int prec = 15; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    if (std::strtod(buf, nullptr) == v) break;
+    end = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, prec).ptr;
+    double back = 0.0;
+    if (std::from_chars(buf, end, back).ec == std::errc() && back == v) break;
   }
-  return buf;
+  return std::string(buf, end);
 }
 
 std::string format_number(const char* spec, double v) {
