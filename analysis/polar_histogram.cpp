@@ -54,8 +54,9 @@ void PolarAccumulator::add_angle(double theta, double work) {
 // its cross product with the direction (|direction| sin of the angle
 // between them), moving the guess while the direction lies beyond one.
 // atan2 and the branch on the angle's sign, which a contact's tangent
-// takes at random, were four fifths of the binning, 40 ns a contact (some
-// 15% of a 001 disc case's shearing step on one thread). A direction
+// takes at random, made this 40 ns a contact, four fifths of the binning
+// (dissipation_binning.h), which was a fifth of a 001 disc case's
+// shearing samples on one thread; it is 8-9 ns now. A direction
 // within kEdgeMargin (rad) of an edge, or of the line at 0 and 180 deg,
 // goes the old way, add_angle(atan2): the rounding of atan2, of the shift
 // by pi and of t / w put that way's edges within ~1e-15 rad of k w, and the
@@ -74,7 +75,8 @@ void PolarAccumulator::add(const Vec2& direction, double work) {
   }
   // u.y() > 0: the pseudo-angle is in [0, 2], its bin in range.
   const std::size_t bins = bin_sector_.size();
-  std::size_t k = bin_sector_[std::min(bins - 1, static_cast<std::size_t>(pseudo_angle(u) * (0.5 * static_cast<double>(bins))))];
+  const auto bin = static_cast<std::size_t>(pseudo_angle(u) * (0.5 * static_cast<double>(bins)));
+  std::size_t k = bin_sector_[std::min(bins - 1, bin)];
   const std::size_t last = edges_.size();  // the last sector of the half plane
   auto cross = [&](std::size_t edge) { return edges_[edge - 1].x() * u.y() - edges_[edge - 1].y() * u.x(); };
   for (;;) {

@@ -52,8 +52,8 @@ class PolarAccumulator {
   static double pseudo_angle(const Vec2& d) { return 1.0 - d.x() / (std::fabs(d.x()) + d.y()); }
   std::vector<double> sums_;
   // add's sector search: the unit directions of the edges k w (k = 1 ..
-  // sectors/2 - 1, at k - 1), and for each of kBins bins of the pseudo-angle
-  // over [0, 2], the sector at the bin's low end.
+  // sectors/2 - 1, at k - 1), and for each of the kBinsPerSector * sectors/2
+  // bins of the pseudo-angle over [0, 2], the sector at the bin's low end.
   static constexpr std::size_t kBinsPerSector = 4;
   std::vector<Vec2> edges_;
   std::vector<std::size_t> bin_sector_;
