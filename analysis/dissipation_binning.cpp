@@ -9,14 +9,13 @@ namespace {
 // The polar binning's parts: the list cut in kParts, a number that does
 // not depend on the threads, each part summed on its own and the parts
 // added in order, so that the histogram is the same at any thread count
-// from two on. The calling thread bins the whole map, the other threads
-// share the parts (kFirstParts of them go with the map): in a 001 disc
-// case's shearing step the map (bin_map) and the polar binning
-// (PolarAccumulator::add) take about the same time, 4.5% and 4.1% of the
-// samples on one thread. Before add lost atan2 (40 ns a contact) the
-// first thread took 4 of the 10 parts.
+// from two on. With a map, the calling thread bins the whole map and the
+// other threads share the parts: in a 001 disc case's shearing step the
+// map (bin_map) and the polar binning (PolarAccumulator::add) take about
+// the same time, 4.5% and 4.1% of the samples on one thread (before add
+// lost atan2, at 40 ns a contact, the first thread also took 4 of the 10
+// parts). Without a map every thread shares them.
 constexpr std::size_t kParts = 10;
-constexpr std::size_t kFirstParts = 0;
 
 double work_of(const ContactDissipation& c) { return c.slip + c.roll; }  // J, 001 §4.3
 
@@ -48,12 +47,12 @@ void DissipationBinning::add(const std::vector<ContactDissipation>& d, Dissipati
   const auto t_count = static_cast<std::size_t>(nt);
   if (parts_.size() != kParts || parts_[0].sectors() != polar->sectors())
     parts_.assign(kParts, PolarAccumulator(polar->sectors()));
-  // Part p bins the list's [n p / kParts, n (p + 1) / kParts); thread t
-  // bins the parts [first_part(t), first_part(t + 1)).
+  // Part p bins the list's [n p / kParts, n (p + 1) / kParts); the
+  // threads from `first` on share the parts evenly, thread t the parts
+  // [first_part(t), first_part(t + 1)).
   const std::size_t n = d.size();
-  auto first_part = [&](std::size_t t) {
-    return t == 0 ? 0 : kFirstParts + (kParts - kFirstParts) * (t - 1) / (t_count - 1);
-  };
+  const std::size_t first = map ? 1 : 0;  // thread 0 bins the map
+  auto first_part = [&](std::size_t t) { return t <= first ? 0 : kParts * (t - first) / (t_count - first); };
   failed_.assign(t_count, nullptr);
 #pragma omp parallel num_threads(nt)
   {

@@ -6,8 +6,8 @@
 // With threads, the polar binning (the sector of each contact's tangent)
 // is split: the list is cut in a fixed number of parts, each binned into
 // a polar part of its own; the calling thread bins the map, every contact
-// in list order, the others the parts; the parts are added to the
-// histogram in part order. The map is so the same at any thread count,
+// in list order, the others the parts (without a map, every thread
+// shares them); the parts are added to the histogram in part order. The map is so the same at any thread count,
 // the histogram at any count from two on (one thread sums it in list
 // order: round-off) and run to run.
 #pragma once

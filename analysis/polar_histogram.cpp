@@ -50,9 +50,9 @@ void PolarAccumulator::add_angle(double theta, double work) {
 
 // The sector of a direction without its angle: the direction turned into
 // the upper half plane (the line is the same), a first guess from its
-// pseudo-angle, then the two edges around the guess, each by the sign of
-// its cross product with the direction (|direction| sin of the angle
-// between them), moving the guess while the direction lies beyond one.
+// pseudo-angle, moved while the direction lies beyond one of the two
+// edges around it, each tested by the sign of its cross product with the
+// direction (|direction| sin of the angle between them).
 // atan2 and the branch on the angle's sign, which a contact's tangent
 // takes at random, made this 40 ns a contact, four fifths of the binning
 // (dissipation_binning.h), which was a fifth of a 001 disc case's
@@ -78,32 +78,29 @@ void PolarAccumulator::add(const Vec2& direction, double work) {
   const auto bin = static_cast<std::size_t>(pseudo_angle(u) * (0.5 * static_cast<double>(bins)));
   std::size_t k = bin_sector_[std::min(bins - 1, bin)];
   const std::size_t last = edges_.size();  // the last sector of the half plane
-  auto cross = [&](std::size_t edge) { return edges_[edge - 1].x() * u.y() - edges_[edge - 1].y() * u.x(); };
-  for (;;) {
-    if (k > 0) {  // edge k: the direction must lie beyond it
-      const double c = cross(k);
-      if (!(std::fabs(c) > margin)) [[unlikely]]
-        break;
-      if (c < 0.0) {
-        --k;
-        continue;
-      }
-    }
-    if (k < last) {  // edge k + 1: the direction must lie before it
-      const double c = cross(k + 1);
-      if (!(std::fabs(c) > margin)) [[unlikely]]
-        break;
-      if (c > 0.0) {
-        ++k;
-        continue;
-      }
-    }
-    const double half_work = 0.5 * work;
-    sums_[k] += half_work;                     // the line's angle
-    sums_[k + sums_.size() / 2] += half_work;  // + 180 deg
+  // The cross product with edge e (+ beyond it); the half plane's ends
+  // (0 and 180 deg) count as far behind and far ahead.
+  constexpr double kFar = std::numeric_limits<double>::infinity();
+  auto cross = [&](std::size_t e) { return edges_[e - 1].x() * u.y() - edges_[e - 1].y() * u.x(); };
+  double below = k > 0 ? cross(k) : kFar;  // edge k: the direction must lie beyond it
+  while (below < 0.0) {
+    --k;
+    below = k > 0 ? cross(k) : kFar;
+  }
+  double above = k < last ? cross(k + 1) : -kFar;  // edge k + 1: it must lie before it
+  while (above > 0.0) {
+    ++k;
+    below = above;
+    above = k < last ? cross(k + 1) : -kFar;
+  }
+  // Only the two edges around it can be within the margin (w >> kEdgeMargin).
+  if (!(std::fabs(below) > margin && std::fabs(above) > margin)) [[unlikely]] {
+    add_angle(std::atan2(y, x), work);
     return;
   }
-  add_angle(std::atan2(y, x), work);  // within kEdgeMargin of an edge
+  const double half_work = 0.5 * work;
+  sums_[k] += half_work;                     // the line's angle
+  sums_[k + sums_.size() / 2] += half_work;  // + 180 deg
 }
 
 double PolarAccumulator::total() const {

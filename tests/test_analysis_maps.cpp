@@ -260,6 +260,8 @@ TEST(AnalysisDissipationBinning, TwoThreadsGiveTheLoopsMapAndItsHistogramToRound
   PolarAccumulator polar_only(36);
   binning.add(d, nullptr, &polar_only, 2);
   EXPECT_NEAR(polar_only.total(), polar_loop.total(), 1e-12 * polar_loop.total());
+  // Without a map both threads bin parts; the parts, and so the bits, are the same.
+  EXPECT_TRUE(std::equal(first_two.begin(), first_two.end(), polar_only.sums().begin()));
   DissipationMap map_only = fresh_map();
   binning.add(d, &map_only, nullptr, 2);
   EXPECT_TRUE(same_map(map_only));
